@@ -1,0 +1,3 @@
+add_executable(mfp main.cpp)
+target_link_libraries(mfp PRIVATE mfp_io mfp_generator mfp_core CLI11::CLI11 spdlog::spdlog)
+mfp_set_warnings(mfp)

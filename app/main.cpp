@@ -1,0 +1,115 @@
+// mfp: the command line. Sample runs:
+//   mfp check cases/generator/plate-with-holes.yaml
+//   mfp generate cases/generator/plate-with-holes.yaml -o out/plate
+// Exit codes: 0 success, 2 bad input (one line on stderr naming file:line:column and the
+// key), 1 an internal error.
+#include "mfp/core/error.hpp"
+#include "mfp/generator/generator.hpp"
+#include "mfp/io/case.hpp"
+#include "mfp/io/writers.hpp"
+
+#include <CLI/CLI.hpp>
+#include <spdlog/sinks/stdout_color_sinks.h>
+#include <spdlog/spdlog.h>
+
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+
+namespace {
+
+using mfp::core::InputError;
+
+struct Loaded {
+  mfp::io::Case c;
+  mfp::generator::Domain domain;
+};
+
+Loaded load(const std::string& path) {
+  mfp::io::Case c = mfp::io::read_case(path);
+  mfp::generator::Domain d = mfp::generator::Domain::build(c.geometry);
+  return {std::move(c), std::move(d)};
+}
+
+int run_check(const std::string& path) {
+  Loaded l = load(path);
+  try {
+    const double ideal = mfp::generator::estimate_ideal_count(l.domain, *l.c.metric.field);
+    std::printf("check: %s is valid: %zu curves, %zu loops, %zu cracks, area %.6g; about %.0f points (integral of sqrt(det M))\n",
+                path.c_str(), l.c.geometry.curves.size(), l.c.geometry.loops.size(), l.c.geometry.cracks.size(),
+                l.domain.area(), ideal);
+    if (ideal > static_cast<double>(l.c.generator.max_points))
+      throw InputError(l.c.ref("generator.max_points"),
+                       "the metric asks for about " + std::to_string(std::llround(ideal)) +
+                           " points, more than generator.max_points = " + std::to_string(l.c.generator.max_points));
+  } catch (const InputError& e) {
+    throw l.c.locate(e);
+  }
+  return 0;
+}
+
+int run_generate(const std::string& path, const std::string& out_dir) {
+  Loaded l = load(path);
+  mfp::generator::GeneratedCloud result;
+  try {
+    result = mfp::generator::generate(l.domain, *l.c.metric.field, l.c.generator);
+  } catch (const InputError& e) {
+    throw l.c.locate(e);
+  }
+  const std::string dir = out_dir.empty() ? l.c.output_dir : out_dir;
+  mfp::io::OutputSet out(dir);
+  out.add("cloud.csv", mfp::io::cloud_csv(result.cloud, result.quality));
+  out.add("cloud.vtu", mfp::io::cloud_vtu(result.cloud, result.quality));
+  out.add("cloud.svg", mfp::io::cloud_svg(result.cloud, result.quality, result.boundary,
+                                          l.c.name + ": " + std::to_string(result.cloud.size()) + " points"));
+  out.add("summary.json", mfp::io::generator_summary_json(result, l.c.name).dump(2) + "\n");
+  out.commit();
+  std::printf("%s\n", result.summary.brief_report().c_str());
+  spdlog::info("wrote {}/cloud.csv, cloud.vtu, cloud.svg, summary.json", dir);
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  auto logger = spdlog::stderr_color_mt("mfp");
+  spdlog::set_default_logger(logger);
+  spdlog::set_pattern("%^%l%$: %v");
+  spdlog::set_level(spdlog::level::warn);
+
+  CLI::App app{"mfp: metric finite points (adaptive meshless computation)"};
+  app.require_subcommand(1);
+  bool verbose = false;
+  app.add_flag("-v,--verbose", verbose, "log progress to stderr");
+  std::string case_path, out_dir;
+
+  CLI::App* gen = app.add_subcommand("generate", "generate the point cloud of a case");
+  gen->add_option("case", case_path, "case file (YAML)")->required();
+  gen->add_option("-o,--output", out_dir, "output folder (overrides output.dir)");
+  CLI::App* check = app.add_subcommand("check", "validate a case and estimate its point count");
+  check->add_option("case", case_path, "case file (YAML)")->required();
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::fprintf(stderr, "mfp: %s (see mfp --help)\n", e.what());
+    return 2;
+  }
+  if (verbose) spdlog::set_level(spdlog::level::info);
+
+  try {
+    if (*gen) return run_generate(case_path, out_dir);
+    if (*check) return run_check(case_path);
+  } catch (const InputError& e) {
+    std::fprintf(stderr, "mfp: %s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "mfp: internal error: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,5 @@
+# -DMFP_SANITIZE=ON: AddressSanitizer + UndefinedBehaviorSanitizer for every target.
+if(MFP_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()

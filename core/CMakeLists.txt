@@ -1,0 +1,12 @@
+add_library(mfp_core
+  src/error.cpp
+  src/metric.cpp
+  src/metric_field.cpp
+  src/point_cloud.cpp
+  src/point_index.cpp
+  src/predicates.cpp
+  src/segment_index.cpp
+  src/timer.cpp)
+target_include_directories(mfp_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(mfp_core PUBLIC Eigen3::Eigen PRIVATE nanoflann::nanoflann)
+mfp_set_warnings(mfp_core)

@@ -1,0 +1,53 @@
+// Metric fields: the metric tensor as a function of the parametric position. The
+// generator asks a MetricField for M(uv); implementations are a uniform metric, a
+// background point mesh (the paper's Eq. 6: the metric of the nearest background node in
+// the Euclidean distance, found with a nanoflann kd-tree), and, in io/, analytic
+// expressions of x and y.
+#pragma once
+
+#include "mfp/core/metric.hpp"
+#include "mfp/core/types.hpp"
+
+#include <memory>
+#include <vector>
+
+namespace mfp::core {
+
+class MetricField {
+ public:
+  virtual ~MetricField() = default;
+  virtual Metric2 at(const Vec2& uv) const = 0;
+};
+
+class UniformMetricField final : public MetricField {
+ public:
+  explicit UniformMetricField(const Metric2& m) : m_(m) {}
+  Metric2 at(const Vec2&) const override { return m_; }
+
+ private:
+  Metric2 m_;
+};
+
+// Nearest-node (Voronoi, piecewise constant) metric field over a background point mesh.
+class BackgroundMesh final : public MetricField {
+ public:
+  BackgroundMesh(std::vector<Vec2> points, std::vector<Metric2> metrics);
+  ~BackgroundMesh() override;
+  BackgroundMesh(const BackgroundMesh&) = delete;
+  BackgroundMesh& operator=(const BackgroundMesh&) = delete;
+
+  Metric2 at(const Vec2& uv) const override;
+  // Index of the background node nearest to uv (deterministic for a given mesh).
+  std::size_t nearest(const Vec2& uv) const;
+
+  const std::vector<Vec2>& points() const { return points_; }
+  const std::vector<Metric2>& metrics() const { return metrics_; }
+
+ private:
+  struct Tree;
+  std::vector<Vec2> points_;
+  std::vector<Metric2> metrics_;
+  std::unique_ptr<Tree> tree_;
+};
+
+}  // namespace mfp::core

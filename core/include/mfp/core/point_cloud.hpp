@@ -1,0 +1,34 @@
+// PointCloud: the contract between the generator and the solver. A structure of arrays,
+// numbered as in the paper: control points first, then boundary nodes, then interior nodes.
+#pragma once
+
+#include "mfp/core/metric.hpp"
+#include "mfp/core/types.hpp"
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace mfp::core {
+
+enum class NodeKind : std::uint8_t { Control = 0, Boundary = 1, Interior = 2 };
+
+const char* to_string(NodeKind kind);
+
+struct PointCloud {
+  std::vector<Vec2> uv;          // parametric coordinates (pu, pv)
+  std::vector<Vec3> xyz;         // position on the support surface (x, y, z)
+  std::vector<NodeKind> kind;
+  std::vector<int> curve;        // boundary curve index (into curve_names), -1 for interior
+  std::vector<Vec2> normal;      // outward unit normal in parametric space, zero for interior
+  std::vector<Metric2> metric;   // metric at the node, in parametric space
+  std::vector<std::string> curve_names;
+
+  std::size_t size() const { return uv.size(); }
+  std::size_t count(NodeKind k) const;
+  void reserve(std::size_t n);
+  // Appends a node and returns its id.
+  int add(const Vec2& p, const Vec3& x, NodeKind k, int curve_index, const Vec2& n, const Metric2& m);
+};
+
+}  // namespace mfp::core

@@ -1,0 +1,66 @@
+// SegmentIndex: a static uniform grid over the boundary segments of a domain, answering
+// the generator's boundary questions through exact predicates:
+//  - does a segment [p, q] cross the boundary?
+//  - what is the metric distance from a point to the nearest boundary segment?
+//  - is a point strictly inside the domain (ray casting)?
+// Queries use a per-index visit stamp, so one index must not be queried from two threads.
+#pragma once
+
+#include "mfp/core/metric.hpp"
+#include "mfp/core/types.hpp"
+
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+namespace mfp::core {
+
+struct BoundarySegment {
+  int node0 = -1;  // node ids of the end points (for skipping incident segments)
+  int node1 = -1;
+  Vec2 p0;
+  Vec2 p1;
+};
+
+class SegmentIndex {
+ public:
+  SegmentIndex() = default;
+  explicit SegmentIndex(std::vector<BoundarySegment> segments);
+
+  const std::vector<BoundarySegment>& segments() const { return segments_; }
+  const Box2& bounds() const { return bounds_; }
+
+  // True when [p, q] meets a boundary segment. A segment incident to node `p_node` (the
+  // node at p, or -1) or `q_node` is ignored where it only touches that end point.
+  bool crosses(const Vec2& p, const Vec2& q, int p_node = -1, int q_node = -1) const {
+    return find_crossing(p, q, p_node, q_node) >= 0;
+  }
+  // The index of a segment that [p, q] meets (as in crosses()), or -1.
+  int find_crossing(const Vec2& p, const Vec2& q, int p_node = -1, int q_node = -1) const;
+
+  // Smallest metric distance (in m) from p to a boundary segment, or +infinity when none is
+  // within `radius` (metric units).
+  double metric_distance(const Vec2& p, const Metric2& m, double radius) const;
+
+  // True when p is strictly inside the region bounded by the segments (even-odd rule);
+  // points on a segment are not inside.
+  bool contains(const Vec2& p) const;
+
+ private:
+  template <class Visit>
+  void visit_box(const Box2& box, Visit&& visit) const;
+  int column(double x) const;
+  int row(double y) const;
+
+  std::vector<BoundarySegment> segments_;
+  Box2 bounds_;
+  double cell_ = 1.0;
+  int nx_ = 0;
+  int ny_ = 0;
+  std::vector<int> cell_start_;  // CSR: segments of cell k are items_[cell_start_[k] .. cell_start_[k+1])
+  std::vector<int> items_;
+  mutable std::vector<std::uint32_t> stamp_;
+  mutable std::uint32_t current_stamp_ = 0;
+};
+
+}  // namespace mfp::core

@@ -1,0 +1,93 @@
+// r-connectivity and point quality: C. K. Lee (2000), section 4, Eq. 15-18;
+// ALGORITHM.md section 7.
+#include "mfp/generator/connectivity.hpp"
+
+#include "mfp/core/point_index.hpp"
+#include "phases.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace mfp::generator {
+
+double alpha_from_lengths(const std::vector<double>& lengths) {
+  if (lengths.empty()) return 0.01;
+  double log_sum = 0.0;
+  for (double l : lengths) log_sum += std::log(std::min(l, 1.0 / l));
+  return std::exp(log_sum / static_cast<double>(lengths.size()));
+}
+
+namespace detail {
+
+LocalQuality local_quality(const WorkCloud& cloud, const Vec2& p, const Metric2& m, double r, int self) {
+  thread_local std::vector<double> lengths;
+  lengths.clear();
+  cloud.for_each_in_ellipse(p, m, r, self, [&](int q) {
+    if (!cloud.segments().crosses(p, cloud.pos(q), -1, cloud.boundary_id(q))) lengths.push_back(m.distance(p, cloud.pos(q)));
+  });
+  return {alpha_from_lengths(lengths), static_cast<int>(lengths.size())};
+}
+
+}  // namespace detail
+
+NodeQuality measure_quality(const core::PointCloud& cloud, const std::vector<core::BoundarySegment>& boundary, double r) {
+  NodeQuality out;
+  out.r = r;
+  out.alpha.assign(cloud.size(), 0.01);
+  out.nc.assign(cloud.size(), 0);
+  if (cloud.size() == 0) return out;
+  core::Box2 bounds;
+  for (const auto& p : cloud.uv) bounds.extend(p);
+  core::PointIndex index(bounds.inflated(1e-9 * (1.0 + bounds.diagonal())));
+  for (std::size_t i = 0; i < cloud.size(); ++i) index.insert(static_cast<int>(i), cloud.uv[i]);
+  const core::SegmentIndex segments(boundary);
+  std::vector<double> lengths;
+  for (std::size_t i = 0; i < cloud.size(); ++i) {
+    const core::Vec2& p = cloud.uv[i];
+    const core::Metric2& m = cloud.metric[i];
+    const int p_node = cloud.kind[i] == core::NodeKind::Interior ? -1 : static_cast<int>(i);
+    const core::Vec2 half = m.ellipse_half_widths(r);
+    lengths.clear();
+    index.query_box(core::Box2::around(p, half.x(), half.y()), [&](int j, const core::Vec2& q) {
+      if (j == static_cast<int>(i)) return;
+      const double l = m.distance(p, q);
+      if (l > r) return;
+      const int q_node = cloud.kind[j] == core::NodeKind::Interior ? -1 : j;
+      if (!segments.crosses(p, q, p_node, q_node)) lengths.push_back(l);
+    });
+    out.alpha[i] = alpha_from_lengths(lengths);
+    out.nc[i] = static_cast<int>(lengths.size());
+  }
+  return out;
+}
+
+QualityStats summarize_quality(const core::PointCloud& cloud, const NodeQuality& quality) {
+  QualityStats s;
+  s.r = quality.r;
+  s.alpha_histogram.assign(10, 0);
+  double log_alpha = 0.0, nc_sum = 0.0;
+  std::size_t nc_ok = 0, alpha_ok = 0;
+  for (std::size_t i = 0; i < cloud.size(); ++i) {
+    if (cloud.kind[i] != core::NodeKind::Interior) continue;
+    ++s.interior;
+    const double a = quality.alpha[i];
+    const int nc = quality.nc[i];
+    log_alpha += std::log(a);
+    nc_sum += nc;
+    if (nc >= 2 && nc <= 6) ++nc_ok;
+    if (a >= 0.6) ++alpha_ok;
+    if (static_cast<std::size_t>(nc) >= s.nc_histogram.size()) s.nc_histogram.resize(nc + 1, 0);
+    ++s.nc_histogram[nc];
+    ++s.alpha_histogram[std::min<std::size_t>(9, static_cast<std::size_t>(a * 10.0))];
+  }
+  if (s.interior > 0) {
+    const double n = static_cast<double>(s.interior);
+    s.alpha_r = std::exp(log_alpha / n);
+    s.nc_mean = nc_sum / n;
+    s.fraction_nc_2_6 = static_cast<double>(nc_ok) / n;
+    s.fraction_alpha_06 = static_cast<double>(alpha_ok) / n;
+  }
+  return s;
+}
+
+}  // namespace mfp::generator

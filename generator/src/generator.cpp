@@ -1,0 +1,200 @@
+// Generate(): the paper's hierarchy and refinement sequence (ALGORITHM.md sections 3-8).
+#include "mfp/generator/generator.hpp"
+
+#include "mfp/core/error.hpp"
+#include "mfp/generator/boundary.hpp"
+#include "phases.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <sstream>
+
+namespace mfp::generator {
+
+using core::Stopwatch;
+
+std::string GeneratorOptions::validate() const {
+  std::ostringstream out;
+  if (refinements < 1) out << "refinements = " << refinements << " must be >= 1";
+  else if (smoothing_sweeps < 0) out << "smoothing_sweeps = " << smoothing_sweeps << " must be >= 0";
+  else if (max_points < 1) out << "max_points = " << max_points << " must be >= 1";
+  else if (!(measure_r > 0.0)) out << "measure_r = " << measure_r << " must be > 0";
+  else if (!(smoothing_r > 0.0)) out << "smoothing_r = " << smoothing_r << " must be > 0";
+  else if (!(insertion_stop_fraction > 0.0 && insertion_stop_fraction < 1.0))
+    out << "insertion_stop_fraction = " << insertion_stop_fraction << " must be in (0, 1)";
+  else if (max_insertion_passes < 1) out << "max_insertion_passes = " << max_insertion_passes << " must be >= 1";
+  else if (offset_stop_after < 0) out << "offset_stop_after = " << offset_stop_after << " must be >= 0";
+  else if (!(deletion_distance > 0.0 && deletion_distance < 1.0))
+    out << "deletion_distance = " << deletion_distance << " must be in (0, 1)";
+  else if (!(insertion_distance >= deletion_distance && insertion_distance < 1.0))
+    out << "insertion_distance = " << insertion_distance << " must be in [deletion_distance, 1)";
+  return out.str();
+}
+
+std::string GeneratorSummary::brief_report() const {
+  const GeneratorPass& p = final_pass();
+  char buf[256];
+  std::snprintf(buf, sizeof buf,
+                "generate: %zu points (%zu boundary, %zu interior) in %.2f s, alpha_%.3g %.3f, NC_%.3g in [2,6] %.0f%%",
+                p.control + p.boundary + p.interior, p.control + p.boundary, p.interior, seconds, p.quality.r,
+                p.quality.alpha_r, p.quality.r, 100.0 * p.quality.fraction_nc_2_6);
+  return buf;
+}
+
+namespace {
+
+struct Integrator {
+  const Domain& domain;
+  const core::MetricField& field;
+  long budget;
+  double density(const Vec2& p) {
+    --budget;
+    return domain.contains(p) ? std::sqrt(field.at(p).det()) : 0.0;
+  }
+  // Integral over the box, given its centre value, refined where the centre rule and the
+  // four-quadrant rule disagree by more than tol.
+  double cell(const core::Box2& box, double center_value, double tol, int depth) {
+    const Vec2 h = 0.25 * box.size();
+    const Vec2 c = 0.5 * (box.lo + box.hi);
+    const double area = box.size().x() * box.size().y();
+    const Vec2 offsets[4] = {{-h.x(), -h.y()}, {h.x(), -h.y()}, {-h.x(), h.y()}, {h.x(), h.y()}};
+    double values[4];
+    double children = 0.0;
+    for (int k = 0; k < 4; ++k) {
+      values[k] = density(c + offsets[k]);
+      children += 0.25 * area * values[k];
+    }
+    const double parent = area * center_value;
+    if (depth >= 14 || budget <= 0 || std::abs(children - parent) <= tol + 0.02 * children) return children;
+    double sum = 0.0;
+    for (int k = 0; k < 4; ++k) {
+      const Vec2 q = c + offsets[k];
+      sum += cell(core::Box2::around(q, h.x(), h.y()), values[k], 0.25 * tol, depth + 1);
+    }
+    return sum;
+  }
+};
+
+}  // namespace
+
+double estimate_ideal_count(const Domain& domain, const core::MetricField& field) {
+  const core::Box2 b = domain.bounds();
+  constexpr int kBase = 32;
+  Integrator integ{domain, field, 400'000};
+  const Vec2 step = b.size() / kBase;
+  std::vector<double> centers(kBase * kBase);
+  double coarse = 0.0;
+  for (int j = 0; j < kBase; ++j)
+    for (int i = 0; i < kBase; ++i) {
+      const Vec2 c(b.lo.x() + (i + 0.5) * step.x(), b.lo.y() + (j + 0.5) * step.y());
+      centers[j * kBase + i] = integ.density(c);
+      coarse += centers[j * kBase + i] * step.x() * step.y();
+    }
+  const double tol = 1e-3 * coarse / (kBase * kBase) + 1e-3;
+  double total = 0.0;
+  for (int j = 0; j < kBase; ++j)
+    for (int i = 0; i < kBase; ++i) {
+      const Vec2 c(b.lo.x() + (i + 0.5) * step.x(), b.lo.y() + (j + 0.5) * step.y());
+      total += integ.cell(core::Box2::around(c, 0.5 * step.x(), 0.5 * step.y()), centers[j * kBase + i], tol, 0);
+    }
+  return total;
+}
+
+namespace {
+
+struct PassResult {
+  core::PointCloud cloud;
+  std::vector<core::BoundarySegment> boundary;
+  NodeQuality quality;
+  GeneratorPass pass;
+};
+
+PassResult run_pass(const Domain& domain, const core::MetricField& field, const GeneratorOptions& options) {
+  PassResult out;
+  GeneratorPass& pass = out.pass;
+  Stopwatch clock;
+  BoundaryNodes boundary = discretize_boundary(domain, field);
+  pass.times.add("boundary", clock.seconds());
+  pass.control = boundary.cloud.count(core::NodeKind::Control);
+  pass.boundary = boundary.cloud.count(core::NodeKind::Boundary);
+
+  const core::Box2 bounds = domain.bounds().inflated(1e-3 * domain.size());
+  const std::size_t max_nodes = 4 * options.max_points + boundary.cloud.size() + 1000;
+  detail::WorkCloud work(boundary, field, bounds, max_nodes);
+
+  clock.restart();
+  pass.offset_created = detail::offset_boundary(work, boundary.loops, options.offset_stop_after, options.deletion_distance);
+  pass.times.add("offsetting", clock.seconds());
+  clock.restart();
+  pass.deleted = detail::delete_close_nodes(work, options.deletion_distance);
+  pass.times.add("deletion", clock.seconds());
+  clock.restart();
+  pass.inserted = detail::insert_nodes(work, options.insertion_distance, options.insertion_stop_fraction, options.max_insertion_passes,
+                                       pass.insertion_passes);
+  pass.times.add("insertion", clock.seconds());
+  clock.restart();
+  pass.smoothing_moves = detail::smooth_points(work, options.smoothing_r, options.smoothing_sweeps, options.deletion_distance);
+  pass.times.add("smoothing", clock.seconds());
+
+  clock.restart();
+  out.cloud = work.extract(boundary.cloud);
+  pass.interior = out.cloud.size() - boundary.cloud.size();
+  out.quality = measure_quality(out.cloud, boundary.segments, options.measure_r);
+  pass.quality = summarize_quality(out.cloud, out.quality);
+  pass.times.add("quality", clock.seconds());
+  out.boundary = std::move(boundary.segments);
+  return out;
+}
+
+std::unique_ptr<core::BackgroundMesh> sample_background(const std::vector<Vec2>& points, const core::MetricField& spec) {
+  std::vector<core::Metric2> metrics;
+  metrics.reserve(points.size());
+  for (const Vec2& p : points) metrics.push_back(spec.at(p));
+  return std::make_unique<core::BackgroundMesh>(points, std::move(metrics));
+}
+
+}  // namespace
+
+GeneratedCloud generate(const Domain& domain, const core::MetricField& spec, const GeneratorOptions& options) {
+  const std::string invalid = options.validate();
+  MFP_CHECK(invalid.empty(), "GeneratorOptions: " + invalid);
+  Stopwatch total;
+  GeneratedCloud out;
+  Stopwatch clock;
+  out.summary.ideal_count = estimate_ideal_count(domain, spec);
+  const double estimate_seconds = clock.seconds();
+  if (out.summary.ideal_count > static_cast<double>(options.max_points)) {
+    std::ostringstream msg;
+    msg << "the metric asks for about " << std::llround(out.summary.ideal_count)
+        << " points (integral of sqrt(det M) over the domain), more than generator.max_points = " << options.max_points;
+    throw core::InputError({"", 0, 0, "generator.max_points"}, msg.str());
+  }
+
+  // The paper's sequence: pass 1 on the boundary nodes as background, pass k on the cloud of
+  // pass k-1, each with the spec sampled at its nodes. A given background mesh is the
+  // background of every pass.
+  const bool fixed_background = dynamic_cast<const core::BackgroundMesh*>(&spec) != nullptr;
+  std::unique_ptr<core::BackgroundMesh> background;
+  const core::MetricField* field = &spec;
+  if (options.refinements > 1 && !fixed_background) {
+    background = sample_background(discretize_boundary(domain, spec).cloud.uv, spec);
+    field = background.get();
+  }
+  for (int k = 1; k <= options.refinements; ++k) {
+    PassResult r = run_pass(domain, *field, options);
+    if (k == 1) r.pass.times.phases.insert(r.pass.times.phases.begin(), {"estimate", estimate_seconds});
+    out.summary.passes.push_back(std::move(r.pass));
+    out.cloud = std::move(r.cloud);
+    out.quality = std::move(r.quality);
+    out.boundary = std::move(r.boundary);
+    if (k < options.refinements && !fixed_background) {
+      background = sample_background(out.cloud.uv, spec);
+      field = background.get();
+    }
+  }
+  out.summary.seconds = total.seconds();
+  return out;
+}
+
+}  // namespace mfp::generator

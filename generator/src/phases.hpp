@@ -1,0 +1,38 @@
+// The generator's phases, one file each (see generator.hpp for the map to the paper).
+#pragma once
+
+#include "work_cloud.hpp"
+
+#include <cmath>
+#include <cstddef>
+#include <vector>
+
+namespace mfp::generator::detail {
+
+// Metric boundary offsetting (offsetting.cpp). Returns the number of nodes created.
+std::size_t offset_boundary(WorkCloud& cloud, const std::vector<std::vector<int>>& loops, int stop_after,
+                            double min_distance);
+// Offset angles (radians, from the segment towards the next node, counter-clockwise in the
+// metric) for a boundary node of interior metric angle theta (Table 1).
+std::vector<double> offset_angles(double theta);
+
+// Node deletion (deletion.cpp). Returns the number of nodes deleted.
+std::size_t delete_close_nodes(WorkCloud& cloud, double min_distance);
+
+// Node insertion (insertion.cpp). Returns the number of nodes inserted; `passes` receives
+// the number of passes run.
+std::size_t insert_nodes(WorkCloud& cloud, double min_distance, double stop_fraction, int max_passes,
+                         std::size_t& passes);
+
+// Point smoothing (smoothing.cpp). Returns the number of accepted moves.
+std::size_t smooth_points(WorkCloud& cloud, double r, int sweeps, double min_distance);
+
+// alpha(r, p) and NC_r(p) of a (possibly hypothetical) node at p with metric m, among the
+// alive nodes of the work cloud that it sees (connectivity.cpp).
+struct LocalQuality {
+  double alpha = 0.01;
+  int nc = 0;
+};
+LocalQuality local_quality(const WorkCloud& cloud, const Vec2& p, const Metric2& m, double r, int self);
+
+}  // namespace mfp::generator::detail

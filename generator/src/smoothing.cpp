@@ -1,0 +1,50 @@
+// Point smoothing: C. K. Lee (2000), section "Point mesh smoothing", Eq. 19, Fig. 12;
+// ALGORITHM.md section 8. For an interior node p with r-neighbours q_i (r = 1.25), the ideal
+// position seen from q_i is p_i = q_i + (p - q_i) / l(M_p, p, q_i) (reading: the point at
+// metric length 1 from q_i towards p). The candidate is the centroid of the p_i; it is
+// accepted only when the move crosses no boundary and alpha(r, p) grows.
+// Reading: an accepted position must also keep the generator's invariants (metric distance
+// >= 0.5 from the boundary and pair distance >= 0.5 from every node). Sweeps visit nodes in
+// id order and move them at once (Gauss-Seidel), so the result is deterministic.
+#include "phases.hpp"
+
+namespace mfp::generator::detail {
+
+std::size_t smooth_points(WorkCloud& cloud, double r, int sweeps, double min_distance) {
+  std::size_t moves = 0;
+  std::vector<int> neighbours;
+  const int n = static_cast<int>(cloud.size());
+  for (int sweep = 0; sweep < sweeps; ++sweep) {
+    std::size_t sweep_moves = 0;
+    for (int p = static_cast<int>(cloud.boundary_count()); p < n; ++p) {
+      if (!cloud.alive(p)) continue;
+      const Vec2 pp = cloud.pos(p);
+      const Metric2 mp = cloud.metric(p);
+      neighbours.clear();
+      cloud.for_each_in_ellipse(pp, mp, r, p, [&](int q) {
+        if (cloud.visible(p, q)) neighbours.push_back(q);
+      });
+      if (neighbours.empty()) continue;
+      Vec2 target = Vec2::Zero();
+      for (int q : neighbours) {
+        const Vec2& pq = cloud.pos(q);
+        target += pq + (pp - pq) / mp.distance(pp, pq);
+      }
+      target /= static_cast<double>(neighbours.size());
+      if ((target - pp).norm() == 0.0 || !cloud.can_reach(p, target)) continue;
+      const Metric2 mt = cloud.field().at(target);
+      if (!cloud.clear_of_boundary(target, mt, 0.5) || !cloud.clear_of_nodes(target, mt, min_distance, p)) continue;
+      const double before = local_quality(cloud, pp, mp, r, p).alpha;
+      const double after = local_quality(cloud, target, mt, r, p).alpha;
+      if (after > before) {
+        cloud.move(p, target, mt);
+        ++sweep_moves;
+      }
+    }
+    moves += sweep_moves;
+    if (sweep_moves == 0) break;
+  }
+  return moves;
+}
+
+}  // namespace mfp::generator::detail

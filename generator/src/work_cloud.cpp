@@ -1,0 +1,71 @@
+#include "work_cloud.hpp"
+
+#include "mfp/core/error.hpp"
+
+namespace mfp::generator::detail {
+
+WorkCloud::WorkCloud(const BoundaryNodes& boundary, const core::MetricField& field, const core::Box2& bounds,
+                     std::size_t max_nodes)
+    : field_(field), segments_(boundary.segments), index_(bounds), max_nodes_(max_nodes) {
+  const core::PointCloud& b = boundary.cloud;
+  boundary_count_ = b.size();
+  pos_ = b.uv;
+  metric_ = b.metric;
+  kind_ = b.kind;
+  alive_.assign(b.size(), 1);
+  for (std::size_t i = 0; i < b.size(); ++i) index_.insert(static_cast<int>(i), pos_[i]);
+}
+
+int WorkCloud::add(const Vec2& p, const Metric2& m) {
+  if (pos_.size() >= max_nodes_)
+    throw core::InputError({"", 0, 0, "generator.max_points"},
+                           "the cloud grew past " + std::to_string(max_nodes_) +
+                               " nodes while generating; raise generator.max_points or coarsen the metric");
+  const int id = static_cast<int>(pos_.size());
+  pos_.push_back(p);
+  metric_.push_back(m);
+  alive_.push_back(1);
+  index_.insert(id, p);
+  ++alive_interior_;
+  return id;
+}
+
+void WorkCloud::remove(int id) {
+  MFP_CHECK(interior(id) && alive_[id], "only alive interior nodes can be removed");
+  index_.remove(id, pos_[id]);
+  alive_[id] = 0;
+  --alive_interior_;
+}
+
+void WorkCloud::move(int id, const Vec2& p, const Metric2& m) {
+  MFP_CHECK(interior(id) && alive_[id], "only alive interior nodes can move");
+  index_.remove(id, pos_[id]);
+  pos_[id] = p;
+  metric_[id] = m;
+  index_.insert(id, p);
+}
+
+bool WorkCloud::clear_of_nodes(const Vec2& p, const Metric2& m, double limit, int ignore) const {
+  // A pair distance 0.5 (l(m) + l(M_q)) < limit needs l(m) < 2 limit: the ellipse of
+  // radius 2 limit around p holds every node that can violate it.
+  bool clear = true;
+  const Vec2 half = m.ellipse_half_widths(2.0 * limit);
+  index_.query_box(core::Box2::around(p, half.x(), half.y()), [&](int id, const Vec2& q) {
+    if (!clear || id == ignore) return;
+    if (pair_distance(p, m, q, metric_[id]) < limit) clear = false;
+  });
+  return clear;
+}
+
+core::PointCloud WorkCloud::extract(const core::PointCloud& boundary_cloud) const {
+  core::PointCloud out = boundary_cloud;
+  out.reserve(boundary_count_ + alive_interior_);
+  for (std::size_t id = boundary_count_; id < pos_.size(); ++id) {
+    if (!alive_[id]) continue;
+    const Vec2& p = pos_[id];
+    out.add(p, core::Vec3(p.x(), p.y(), 0.0), NodeKind::Interior, -1, Vec2::Zero(), metric_[id]);
+  }
+  return out;
+}
+
+}  // namespace mfp::generator::detail

@@ -1,0 +1,35 @@
+// Metric fields given by expressions of x and y (the case file's `metric:` forms h,
+// spacing and tensor), and the background-mesh CSV reader (`metric: {background: file}`).
+#pragma once
+
+#include "mfp/core/metric_field.hpp"
+#include "mfp/io/expression.hpp"
+
+#include <memory>
+#include <optional>
+#include <string>
+
+namespace mfp::io {
+
+// Every evaluation checks the result: h > 0, finite, symmetric positive definite; a failure
+// is an InputError naming the key and the point.
+class AnalyticMetricField final : public core::MetricField {
+ public:
+  static std::unique_ptr<AnalyticMetricField> isotropic(Expression h);
+  static std::unique_ptr<AnalyticMetricField> spacing(Expression h1, Expression h2, Expression angle);
+  static std::unique_ptr<AnalyticMetricField> tensor(Expression m11, Expression m12, Expression m22);
+  core::Metric2 at(const core::Vec2& uv) const override;
+
+ private:
+  enum class Form { Isotropic, Spacing, Tensor };
+  AnalyticMetricField(Form form, Expression e0, std::optional<Expression> e1, std::optional<Expression> e2);
+  Form form_;
+  Expression e0_;
+  std::optional<Expression> e1_, e2_;
+};
+
+// Reads a CSV with the header x,y,m11,m12,m22 (any column order, more columns allowed).
+// Errors name the CSV file, its line and `key`.
+std::unique_ptr<core::BackgroundMesh> read_background_csv(const std::string& path, const std::string& key);
+
+}  // namespace mfp::io

@@ -1,0 +1,50 @@
+// Output files of a generated cloud: cloud.csv, cloud.vtu (ParaView), cloud.svg and
+// summary.json. Every file is written under a temporary name; OutputSet::commit() renames
+// them all once every one is complete, so a failure leaves nothing half-written.
+#pragma once
+
+#include "mfp/core/point_cloud.hpp"
+#include "mfp/core/segment_index.hpp"
+#include "mfp/generator/generator.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace mfp::io {
+
+class OutputSet {
+ public:
+  explicit OutputSet(std::filesystem::path dir);
+  ~OutputSet();  // removes uncommitted temporaries
+  OutputSet(const OutputSet&) = delete;
+  OutputSet& operator=(const OutputSet&) = delete;
+
+  // Writes `content` to a temporary file standing for dir/name.
+  void add(const std::string& name, const std::string& content);
+  // Renames every temporary to its final name.
+  void commit();
+  const std::filesystem::path& dir() const { return dir_; }
+
+ private:
+  std::filesystem::path dir_;
+  std::vector<std::pair<std::filesystem::path, std::filesystem::path>> pending_;
+  bool committed_ = false;
+};
+
+// Shortest decimal text that reads back to the same double (std::to_chars).
+std::string format_double(double v);
+
+// cloud.csv: id,kind,x,y,z,pu,pv,m11,m12,m22,curve,nx,ny,alpha,nc
+std::string cloud_csv(const core::PointCloud& cloud, const generator::NodeQuality& quality);
+// cloud.vtu: VTK XML unstructured grid of vertex cells with point data kind, metric, alpha, NC.
+std::string cloud_vtu(const core::PointCloud& cloud, const generator::NodeQuality& quality);
+// cloud.svg: the boundary segments and the nodes, coloured by alpha.
+std::string cloud_svg(const core::PointCloud& cloud, const generator::NodeQuality& quality,
+                      const std::vector<core::BoundarySegment>& boundary, const std::string& title);
+// summary.json of a generator run.
+nlohmann::json generator_summary_json(const generator::GeneratedCloud& result, const std::string& case_name);
+
+}  // namespace mfp::io

@@ -1,0 +1,307 @@
+// read_case(): the YAML case file, strictly: unknown keys, wrong types, missing keys and
+// out-of-range values are InputErrors with file:line:column and the key.
+#include "mfp/io/case.hpp"
+
+#include "mfp/io/expression.hpp"
+#include "mfp/io/metric_spec.hpp"
+#include "yaml_util.hpp"
+
+#include <cmath>
+#include <filesystem>
+#include <numbers>
+#include <set>
+#include <sstream>
+
+namespace mfp::io {
+
+using core::InputError;
+using core::SourceRef;
+using core::Vec2;
+using detail::YamlReader;
+using generator::Curve;
+using generator::CurveUse;
+using generator::NurbsCurve;
+
+core::SourceRef Case::ref(const std::string& key) const {
+  std::string k = key;
+  while (!k.empty()) {
+    const auto it = keys.find(k);
+    if (it != keys.end()) {
+      SourceRef r = it->second;
+      r.key = key;
+      return r;
+    }
+    const auto cut = k.find_last_of(".[");
+    k = cut == std::string::npos ? std::string() : k.substr(0, cut);
+  }
+  return {file, 0, 0, key};
+}
+
+core::InputError Case::locate(const core::InputError& e) const {
+  if (!e.where().file.empty()) return e;
+  return InputError(ref(e.where().key), e.message());
+}
+
+namespace {
+
+class CaseReader {
+ public:
+  CaseReader(const std::string& path, Case& c) : yaml_(path), case_(c) {}
+
+  void read(const YAML::Node& root) {
+    yaml_.expect_map(root, "", {"name", "geometry", "metric", "generator", "output"});
+    note(root, "");
+    case_.name = root["name"] ? yaml_.string(root["name"], "name") : std::filesystem::path(case_.file).stem().string();
+    read_geometry(yaml_.require(root, "", "geometry"));
+    read_metric(yaml_.require(root, "", "metric"));
+    if (root["generator"]) read_generator(root["generator"]);
+    case_.output_dir = "out/" + case_.name;
+    if (root["output"]) {
+      const YAML::Node out = root["output"];
+      yaml_.expect_map(out, "output", {"dir"});
+      note(out, "output");
+      if (out["dir"]) case_.output_dir = yaml_.string(out["dir"], "output.dir");
+    }
+  }
+
+ private:
+  void note(const YAML::Node& n, const std::string& key) { case_.keys[key] = yaml_.ref(n, key); }
+
+  void read_geometry(const YAML::Node& g) {
+    yaml_.expect_map(g, "geometry", {"curves", "loops", "cracks"});
+    note(g, "geometry");
+    case_.geometry.where = yaml_.ref(g, "geometry");
+    const YAML::Node curves = yaml_.require(g, "geometry", "curves");
+    yaml_.expect_sequence(curves, "geometry.curves");
+    for (std::size_t i = 0; i < curves.size(); ++i) read_curve(curves[i], YamlReader::index("geometry.curves", i));
+    const YAML::Node loops = yaml_.require(g, "geometry", "loops");
+    yaml_.expect_sequence(loops, "geometry.loops");
+    if (loops.size() == 0) yaml_.fail(loops, "geometry.loops", "at least one loop (the outer boundary) is required");
+    for (std::size_t i = 0; i < loops.size(); ++i) {
+      const std::string key = YamlReader::index("geometry.loops", i);
+      yaml_.expect_sequence(loops[i], key);
+      if (loops[i].size() == 0) yaml_.fail(loops[i], key, "a loop needs at least one curve");
+      std::vector<CurveUse> loop;
+      for (std::size_t j = 0; j < loops[i].size(); ++j) loop.push_back(curve_use(loops[i][j], YamlReader::index(key, j)));
+      case_.geometry.loops.push_back(std::move(loop));
+      case_.geometry.loop_refs.push_back(yaml_.ref(loops[i], key));
+    }
+    if (g["cracks"]) {
+      const YAML::Node cracks = g["cracks"];
+      yaml_.expect_sequence(cracks, "geometry.cracks");
+      for (std::size_t j = 0; j < cracks.size(); ++j)
+        case_.geometry.cracks.push_back(curve_use(cracks[j], YamlReader::index("geometry.cracks", j)));
+    }
+  }
+
+  CurveUse curve_use(const YAML::Node& n, const std::string& key) {
+    std::string id = yaml_.string(n, key);
+    CurveUse u;
+    u.where = yaml_.ref(n, key);
+    if (!id.empty() && id[0] == '-') {
+      u.reversed = true;
+      id = id.substr(1);
+    }
+    u.curve = case_.geometry.find_curve(id);
+    if (u.curve < 0) yaml_.fail(n, key, "no curve has the id '" + id + "'");
+    return u;
+  }
+
+  void read_curve(const YAML::Node& n, const std::string& key) {
+    if (!n.IsMap()) yaml_.fail(n, key, "expected a curve {id: ..., type: ...}");
+    const std::string type = yaml_.string(yaml_.require(n, key, "type"), key + ".type");
+    Curve c;
+    c.where = yaml_.ref(n, key);
+    c.id = yaml_.string(yaml_.require(n, key, "id"), key + ".id");
+    if (c.id.empty() || c.id[0] == '-') yaml_.fail(n["id"], key + ".id", "a curve id must not be empty or start with '-'");
+    if (case_.geometry.find_curve(c.id) >= 0) yaml_.fail(n["id"], key + ".id", "the curve id '" + c.id + "' is used twice");
+    auto positive = [&](const char* k) {
+      const double v = yaml_.number(yaml_.require(n, key, k), key + "." + k);
+      if (!(v > 0.0)) yaml_.fail(n[k], key + "." + k, std::string(k) + " must be > 0");
+      return v;
+    };
+    try {
+      if (type == "polyline") {
+        yaml_.expect_map(n, key, {"id", "type", "points", "closed"});
+        auto pts = yaml_.vec2_list(yaml_.require(n, key, "points"), key + ".points");
+        const bool closed = n["closed"] ? yaml_.boolean(n["closed"], key + ".closed") : false;
+        if (pts.size() < 2) yaml_.fail(n["points"], key + ".points", "a polyline needs at least 2 points");
+        if (closed) pts.push_back(pts.front());
+        for (std::size_t i = 0; i + 1 < pts.size(); ++i) {
+          if (pts[i] == pts[i + 1])
+            yaml_.fail(n["points"], key + ".points", "zero-length curve: points " + std::to_string(i) + " and " +
+                                                         std::to_string((i + 1) % (closed ? pts.size() - 1 : pts.size())) + " coincide");
+          c.pieces.push_back(NurbsCurve::line(pts[i], pts[i + 1]));
+        }
+      } else if (type == "line") {
+        yaml_.expect_map(n, key, {"id", "type", "from", "to"});
+        const Vec2 a = yaml_.vec2(yaml_.require(n, key, "from"), key + ".from");
+        const Vec2 b = yaml_.vec2(yaml_.require(n, key, "to"), key + ".to");
+        if (a == b) yaml_.fail(n, key, "zero-length curve: from and to coincide");
+        c.pieces.push_back(NurbsCurve::line(a, b));
+      } else if (type == "circle") {
+        yaml_.expect_map(n, key, {"id", "type", "center", "radius"});
+        const Vec2 center = yaml_.vec2(yaml_.require(n, key, "center"), key + ".center");
+        c.pieces.push_back(NurbsCurve::circle(center, positive("radius")));
+      } else if (type == "arc") {
+        yaml_.expect_map(n, key, {"id", "type", "center", "radius", "start_angle", "end_angle"});
+        const Vec2 center = yaml_.vec2(yaml_.require(n, key, "center"), key + ".center");
+        const double r = positive("radius");
+        const double a0 = yaml_.number(yaml_.require(n, key, "start_angle"), key + ".start_angle");
+        const double a1 = yaml_.number(yaml_.require(n, key, "end_angle"), key + ".end_angle");
+        if (!(a1 > a0) || a1 - a0 > 360.0)
+          yaml_.fail(n["end_angle"], key + ".end_angle", "end_angle must be greater than start_angle, by at most 360 degrees");
+        c.pieces.push_back(NurbsCurve::arc(center, r, a0 * std::numbers::pi / 180.0, a1 * std::numbers::pi / 180.0));
+      } else if (type == "nurbs") {
+        yaml_.expect_map(n, key, {"id", "type", "degree", "points", "weights", "knots"});
+        const long long degree = yaml_.integer(yaml_.require(n, key, "degree"), key + ".degree");
+        if (degree < 1 || degree > 20) yaml_.fail(n["degree"], key + ".degree", "degree must be in [1, 20]");
+        const int p = static_cast<int>(degree);
+        auto pts = yaml_.vec2_list(yaml_.require(n, key, "points"), key + ".points");
+        std::vector<double> w = n["weights"] ? yaml_.number_list(n["weights"], key + ".weights")
+                                             : std::vector<double>(pts.size(), 1.0);
+        std::vector<double> knots;
+        if (n["knots"]) {
+          knots = yaml_.number_list(n["knots"], key + ".knots");
+        } else {
+          // Clamped uniform knots.
+          const int inner = static_cast<int>(pts.size()) - p - 1;
+          for (int i = 0; i <= p; ++i) knots.push_back(0.0);
+          for (int i = 1; i <= inner; ++i) knots.push_back(static_cast<double>(i) / (inner + 1));
+          for (int i = 0; i <= p; ++i) knots.push_back(1.0);
+        }
+        const std::string why = NurbsCurve::check(p, pts, w, knots);
+        if (!why.empty()) {
+          const char* k = why.find("weight") != std::string::npos ? "weights"
+                          : why.find("knot") != std::string::npos  ? "knots"
+                          : why.find("point") != std::string::npos ? "points"
+                                                                   : "degree";
+          yaml_.fail(n[k] ? n[k] : n, key + "." + k, "inconsistent NURBS: " + why);
+        }
+        c.pieces.push_back(NurbsCurve(p, pts, w, knots));
+      } else {
+        yaml_.fail(n["type"], key + ".type", "unknown curve type '" + type + "'; one of polyline, line, circle, arc, nurbs");
+      }
+    } catch (const std::invalid_argument& e) {
+      yaml_.fail(n, key, e.what());
+    }
+    case_.geometry.curves.push_back(std::move(c));
+  }
+
+  Expression expression(const YAML::Node& n, const std::string& key) {
+    note(n, key);
+    return Expression(yaml_.expression_text(n, key), {"x", "y"}, yaml_.ref(n, key));
+  }
+
+  void read_metric(const YAML::Node& m) {
+    yaml_.expect_map(m, "metric", {"h", "spacing", "tensor", "background"});
+    note(m, "metric");
+    if (m.size() != 1)
+      yaml_.fail(m, "metric", "give exactly one of h, spacing, tensor, background (got " + std::to_string(m.size()) + ")");
+    MetricSpec& spec = case_.metric;
+    spec.where = yaml_.ref(m, "metric");
+    if (m["h"]) {
+      spec.form = MetricSpec::Form::Isotropic;
+      Expression h = expression(m["h"], "metric.h");
+      if (h.is_constant() && !(h(0, 0) > 0.0)) yaml_.fail(m["h"], "metric.h", "h must be > 0 (got " + h.text() + ")");
+      spec.field = AnalyticMetricField::isotropic(std::move(h));
+    } else if (m["spacing"]) {
+      const YAML::Node s = m["spacing"];
+      yaml_.expect_map(s, "metric.spacing", {"h1", "h2", "angle"});
+      spec.form = MetricSpec::Form::Spacing;
+      Expression h1 = expression(yaml_.require(s, "metric.spacing", "h1"), "metric.spacing.h1");
+      Expression h2 = expression(yaml_.require(s, "metric.spacing", "h2"), "metric.spacing.h2");
+      Expression angle = s["angle"] ? expression(s["angle"], "metric.spacing.angle")
+                                    : Expression("0", {"x", "y"}, yaml_.ref(s, "metric.spacing.angle"));
+      for (const Expression* e : {&h1, &h2})
+        if (e->is_constant() && !((*e)(0, 0) > 0.0)) throw InputError(e->where(), "spacing must be > 0 (got " + e->text() + ")");
+      spec.field = AnalyticMetricField::spacing(std::move(h1), std::move(h2), std::move(angle));
+    } else if (m["tensor"]) {
+      const YAML::Node t = m["tensor"];
+      yaml_.expect_map(t, "metric.tensor", {"m11", "m12", "m22"});
+      spec.form = MetricSpec::Form::Tensor;
+      Expression a = expression(yaml_.require(t, "metric.tensor", "m11"), "metric.tensor.m11");
+      Expression b = t["m12"] ? expression(t["m12"], "metric.tensor.m12") : Expression("0", {"x", "y"}, yaml_.ref(t, "metric.tensor.m12"));
+      Expression c = expression(yaml_.require(t, "metric.tensor", "m22"), "metric.tensor.m22");
+      if (a.is_constant() && b.is_constant() && c.is_constant()) {
+        const std::string why = core::Metric2::why_not_spd(a(0, 0), b(0, 0), c(0, 0));
+        if (!why.empty()) yaml_.fail(t, "metric.tensor", why);
+      }
+      spec.field = AnalyticMetricField::tensor(std::move(a), std::move(b), std::move(c));
+    } else {
+      spec.form = MetricSpec::Form::Background;
+      const std::string rel = yaml_.string(m["background"], "metric.background");
+      note(m["background"], "metric.background");
+      std::filesystem::path p(rel);
+      if (p.is_relative()) p = std::filesystem::path(case_.file).parent_path() / p;
+      try {
+        spec.field = read_background_csv(p.string(), "metric.background");
+      } catch (const InputError& e) {
+        if (e.where().line == 0) throw InputError(yaml_.ref(m["background"], "metric.background"), e.message() + " (" + p.string() + ")");
+        throw;
+      }
+    }
+  }
+
+  void read_generator(const YAML::Node& g) {
+    yaml_.expect_map(g, "generator", {"refinements", "smoothing_sweeps", "max_points", "measure_r", "smoothing_r",
+                                      "insertion_stop_fraction", "max_insertion_passes", "offset_stop_after"});
+    note(g, "generator");
+    generator::GeneratorOptions& o = case_.generator;
+    auto integer = [&](const char* k, long long lo, long long hi, auto& field) {
+      if (!g[k]) return;
+      const std::string key = std::string("generator.") + k;
+      note(g[k], key);
+      const long long v = yaml_.integer(g[k], key);
+      if (v < lo || v > hi) {
+        std::ostringstream msg;
+        msg << k << " = " << v << " is out of range [" << lo << ", " << hi << "]";
+        yaml_.fail(g[k], key, msg.str());
+      }
+      field = static_cast<std::remove_reference_t<decltype(field)>>(v);
+    };
+    auto real = [&](const char* k, double lo, double hi, bool open_lo, double& field) {
+      if (!g[k]) return;
+      const std::string key = std::string("generator.") + k;
+      note(g[k], key);
+      const double v = yaml_.number(g[k], key);
+      if (v > hi || v < lo || (open_lo && v == lo)) {
+        std::ostringstream msg;
+        msg << k << " = " << v << " is out of range " << (open_lo ? "(" : "[") << lo << ", " << hi << "]";
+        yaml_.fail(g[k], key, msg.str());
+      }
+      field = v;
+    };
+    integer("refinements", 1, 20, o.refinements);
+    integer("smoothing_sweeps", 0, 100, o.smoothing_sweeps);
+    integer("max_points", 1, 2'000'000'000LL, o.max_points);
+    integer("max_insertion_passes", 1, 10000, o.max_insertion_passes);
+    integer("offset_stop_after", 0, 1000000, o.offset_stop_after);
+    real("measure_r", 0.0, 10.0, true, o.measure_r);
+    real("smoothing_r", 0.0, 10.0, true, o.smoothing_r);
+    real("insertion_stop_fraction", 0.0, 0.5, true, o.insertion_stop_fraction);
+  }
+
+  YamlReader yaml_;
+  Case& case_;
+};
+
+}  // namespace
+
+Case read_case(const std::string& path) {
+  Case c;
+  c.file = path;
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(path);
+  } catch (const YAML::BadFile&) {
+    throw InputError({path, 0, 0, ""}, "cannot open the case file");
+  } catch (const YAML::Exception& e) {
+    throw InputError({path, e.mark.line + 1, e.mark.column + 1, ""}, "YAML syntax error: " + e.msg);
+  }
+  if (!root.IsMap()) throw InputError({path, 1, 1, ""}, "a case file is a map of sections (geometry, metric, ...)");
+  CaseReader(path, c).read(root);
+  return c;
+}
+
+}  // namespace mfp::io

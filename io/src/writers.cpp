@@ -1,0 +1,205 @@
+#include "mfp/io/writers.hpp"
+
+#include "mfp/core/error.hpp"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <system_error>
+
+namespace mfp::io {
+
+namespace fs = std::filesystem;
+
+OutputSet::OutputSet(fs::path dir) : dir_(std::move(dir)) {}
+
+OutputSet::~OutputSet() {
+  if (committed_) return;
+  std::error_code ec;
+  for (const auto& [tmp, final_path] : pending_) fs::remove(tmp, ec);
+}
+
+void OutputSet::add(const std::string& name, const std::string& content) {
+  std::error_code ec;
+  fs::create_directories(dir_, ec);
+  if (ec) throw core::InputError({dir_.string(), 0, 0, "output.dir"}, "cannot create the output folder: " + ec.message());
+  const fs::path final_path = dir_ / name;
+  const fs::path tmp = dir_ / ("." + name + ".tmp");
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    if (!out) throw core::InputError({tmp.string(), 0, 0, "output.dir"}, "cannot write the output file");
+    out.write(content.data(), static_cast<std::streamsize>(content.size()));
+    out.flush();
+    if (!out) throw core::InputError({tmp.string(), 0, 0, "output.dir"}, "writing the output file failed");
+  }
+  pending_.emplace_back(tmp, final_path);
+}
+
+void OutputSet::commit() {
+  for (const auto& [tmp, final_path] : pending_) {
+    std::error_code ec;
+    fs::rename(tmp, final_path, ec);
+    if (ec) throw core::InputError({final_path.string(), 0, 0, "output.dir"}, "cannot rename the output file: " + ec.message());
+  }
+  committed_ = true;
+}
+
+std::string format_double(double v) {
+  char buf[32];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, r.ptr);
+}
+
+std::string cloud_csv(const core::PointCloud& c, const generator::NodeQuality& q) {
+  std::string out = "id,kind,x,y,z,pu,pv,m11,m12,m22,curve,nx,ny,alpha,nc\n";
+  out.reserve(c.size() * 160);
+  for (std::size_t i = 0; i < c.size(); ++i) {
+    const auto& m = c.metric[i];
+    out += std::to_string(i);
+    out += ',';
+    out += core::to_string(c.kind[i]);
+    for (double v : {c.xyz[i].x(), c.xyz[i].y(), c.xyz[i].z(), c.uv[i].x(), c.uv[i].y(), m.a(), m.b(), m.c()}) {
+      out += ',';
+      out += format_double(v);
+    }
+    out += ',';
+    if (c.curve[i] >= 0) out += c.curve_names[c.curve[i]];
+    out += ',';
+    out += format_double(c.normal[i].x());
+    out += ',';
+    out += format_double(c.normal[i].y());
+    out += ',';
+    out += format_double(q.alpha[i]);
+    out += ',';
+    out += std::to_string(q.nc[i]);
+    out += '\n';
+  }
+  return out;
+}
+
+std::string cloud_vtu(const core::PointCloud& c, const generator::NodeQuality& q) {
+  std::ostringstream out;
+  const std::size_t n = c.size();
+  out << "<?xml version=\"1.0\"?>\n"
+      << "<VTKFile type=\"UnstructuredGrid\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
+      << "<UnstructuredGrid>\n<Piece NumberOfPoints=\"" << n << "\" NumberOfCells=\"" << n << "\">\n"
+      << "<Points>\n<DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"ascii\">\n";
+  for (std::size_t i = 0; i < n; ++i)
+    out << format_double(c.xyz[i].x()) << ' ' << format_double(c.xyz[i].y()) << ' ' << format_double(c.xyz[i].z()) << '\n';
+  out << "</DataArray>\n</Points>\n<Cells>\n<DataArray type=\"Int64\" Name=\"connectivity\" format=\"ascii\">\n";
+  for (std::size_t i = 0; i < n; ++i) out << i << '\n';
+  out << "</DataArray>\n<DataArray type=\"Int64\" Name=\"offsets\" format=\"ascii\">\n";
+  for (std::size_t i = 0; i < n; ++i) out << i + 1 << '\n';
+  out << "</DataArray>\n<DataArray type=\"UInt8\" Name=\"types\" format=\"ascii\">\n";
+  for (std::size_t i = 0; i < n; ++i) out << "1\n";  // VTK_VERTEX
+  out << "</DataArray>\n</Cells>\n<PointData Scalars=\"alpha\">\n"
+      << "<DataArray type=\"Int32\" Name=\"kind\" format=\"ascii\">\n";
+  for (std::size_t i = 0; i < n; ++i) out << static_cast<int>(c.kind[i]) << '\n';
+  out << "</DataArray>\n<DataArray type=\"Float64\" Name=\"metric\" NumberOfComponents=\"3\" format=\"ascii\">\n";
+  for (std::size_t i = 0; i < n; ++i)
+    out << format_double(c.metric[i].a()) << ' ' << format_double(c.metric[i].b()) << ' ' << format_double(c.metric[i].c()) << '\n';
+  out << "</DataArray>\n<DataArray type=\"Float64\" Name=\"alpha\" format=\"ascii\">\n";
+  for (std::size_t i = 0; i < n; ++i) out << format_double(q.alpha[i]) << '\n';
+  out << "</DataArray>\n<DataArray type=\"Int32\" Name=\"NC\" format=\"ascii\">\n";
+  for (std::size_t i = 0; i < n; ++i) out << q.nc[i] << '\n';
+  out << "</DataArray>\n</PointData>\n</Piece>\n</UnstructuredGrid>\n</VTKFile>\n";
+  return out.str();
+}
+
+namespace {
+// alpha in [0, 1] to a colour from red (poor) through yellow to green (ideal).
+std::string alpha_colour(double a) {
+  a = std::clamp((a - 0.4) / 0.6, 0.0, 1.0);
+  const int r = static_cast<int>(std::lround(a < 0.5 ? 215 : 215 - (a - 0.5) * 2 * 189));
+  const int g = static_cast<int>(std::lround(a < 0.5 ? 48 + a * 2 * 150 : 198 - (a - 0.5) * 2 * 46));
+  const int b = static_cast<int>(std::lround(a < 0.5 ? 39 + a * 2 * 30 : 69 + (a - 0.5) * 2 * 15));
+  char buf[16];
+  std::snprintf(buf, sizeof buf, "#%02x%02x%02x", r, g, b);
+  return buf;
+}
+}  // namespace
+
+std::string cloud_svg(const core::PointCloud& c, const generator::NodeQuality& q,
+                      const std::vector<core::BoundarySegment>& boundary, const std::string& title) {
+  core::Box2 box;
+  for (const auto& p : c.xyz) box.extend(core::Vec2(p.x(), p.y()));
+  const double width = 900.0, margin = 20.0;
+  const double extent = std::max(box.size().x(), box.size().y() * 1e-9);
+  const double scale = (width - 2 * margin) / std::max(extent, 1e-300);
+  const double height = std::max(100.0, box.size().y() * scale + 2 * margin + 24);
+  auto X = [&](double x) { return margin + (x - box.lo.x()) * scale; };
+  auto Y = [&](double y) { return height - margin - (y - box.lo.y()) * scale; };
+  // Dot size from the mean spacing.
+  const double area = box.size().x() * box.size().y() * scale * scale;
+  const double radius = std::clamp(0.28 * std::sqrt(area / static_cast<double>(std::max<std::size_t>(1, c.size()))), 0.25, 4.0);
+  std::ostringstream out;
+  out.precision(6);
+  out << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << width << "\" height=\"" << height << "\" viewBox=\"0 0 "
+      << width << ' ' << height << "\">\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n"
+      << "<text x=\"" << margin << "\" y=\"16\" font-family=\"sans-serif\" font-size=\"13\">" << title << "</text>\n"
+      << "<g stroke=\"#222\" stroke-width=\"1\" fill=\"none\">\n";
+  for (const auto& s : boundary) {
+    const auto& a = c.xyz[s.node0];
+    const auto& b = c.xyz[s.node1];
+    out << "<line x1=\"" << X(a.x()) << "\" y1=\"" << Y(a.y()) << "\" x2=\"" << X(b.x()) << "\" y2=\"" << Y(b.y()) << "\"/>\n";
+  }
+  out << "</g>\n<g stroke=\"none\">\n";
+  for (std::size_t i = 0; i < c.size(); ++i) {
+    const std::string colour = c.kind[i] == core::NodeKind::Interior ? alpha_colour(q.alpha[i]) : std::string("#1f3b99");
+    out << "<circle cx=\"" << X(c.xyz[i].x()) << "\" cy=\"" << Y(c.xyz[i].y()) << "\" r=\"" << radius << "\" fill=\"" << colour << "\"/>\n";
+  }
+  out << "</g>\n</svg>\n";
+  return out.str();
+}
+
+namespace {
+nlohmann::json quality_json(const generator::QualityStats& s) {
+  nlohmann::json j;
+  j["r"] = s.r;
+  j["interior_nodes"] = s.interior;
+  j["alpha"] = s.alpha_r;
+  j["nc_mean"] = s.nc_mean;
+  j["fraction_nc_2_6"] = s.fraction_nc_2_6;
+  j["fraction_alpha_ge_0.6"] = s.fraction_alpha_06;
+  j["nc_histogram"] = s.nc_histogram;
+  j["alpha_histogram_bins_0.1"] = s.alpha_histogram;
+  return j;
+}
+}  // namespace
+
+nlohmann::json generator_summary_json(const generator::GeneratedCloud& r, const std::string& case_name) {
+  const generator::GeneratorSummary& s = r.summary;
+  const generator::GeneratorPass& last = s.final_pass();
+  nlohmann::json j;
+  j["case"] = case_name;
+  j["points"] = r.cloud.size();
+  j["counts"] = {{"control", last.control}, {"boundary", last.boundary}, {"interior", last.interior}};
+  j["quality"] = quality_json(last.quality);
+  j["ideal_count"] = s.ideal_count;
+  j["interior_to_ideal_ratio"] = s.ideal_count > 0 ? static_cast<double>(last.interior) / s.ideal_count : 0.0;
+  j["seconds"] = s.seconds;
+  nlohmann::json passes = nlohmann::json::array();
+  for (std::size_t k = 0; k < s.passes.size(); ++k) {
+    const auto& p = s.passes[k];
+    nlohmann::json pj;
+    pj["pass"] = k + 1;
+    pj["counts"] = {{"control", p.control}, {"boundary", p.boundary}, {"interior", p.interior}};
+    pj["offset_created"] = p.offset_created;
+    pj["deleted"] = p.deleted;
+    pj["inserted"] = p.inserted;
+    pj["insertion_passes"] = p.insertion_passes;
+    pj["smoothing_moves"] = p.smoothing_moves;
+    pj["quality"] = quality_json(p.quality);
+    nlohmann::json times = nlohmann::json::object();
+    for (const auto& [name, sec] : p.times.phases) times[name] = sec;
+    pj["seconds"] = times;
+    passes.push_back(pj);
+  }
+  j["passes"] = passes;
+  return j;
+}
+
+}  // namespace mfp::io

@@ -1,0 +1,30 @@
+#!/usr/bin/env bash
+# Installs mfp's build dependencies from Debian's packages when any is missing.
+# Idempotent: a machine that has them all is left untouched (no network needed).
+set -euo pipefail
+
+packages=(
+  build-essential cmake pkg-config
+  libeigen3-dev libspdlog-dev libfmt-dev
+  libyaml-cpp-dev libmuparser-dev libnanoflann-dev libcli11-dev
+  libgtest-dev libgmock-dev libbenchmark-dev
+  libceres-dev libsuitesparse-dev nlohmann-json3-dev
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$p")
+  fi
+done
+
+if [ ${#missing[@]} -eq 0 ]; then
+  exit 0
+fi
+
+echo "install-deps: installing ${missing[*]}" >&2
+sudo_cmd=()
+if [ "$(id -u)" -ne 0 ]; then sudo_cmd=(sudo); fi
+export DEBIAN_FRONTEND=noninteractive
+"${sudo_cmd[@]}" apt-get update -qq
+"${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}"
