@@ -124,7 +124,7 @@ PassResult run_pass(const Domain& domain, const core::MetricField& field, const 
   detail::WorkCloud work(boundary, field, bounds, max_nodes);
 
   clock.restart();
-  pass.offset_created = detail::offset_boundary(work, boundary.loops, options.offset_stop_after, options.deletion_distance);
+  pass.offset_created = detail::offset_boundary(work, boundary.loops, options.offset_stop_after, options.insertion_distance);
   pass.times.add("offsetting", clock.seconds());
   clock.restart();
   pass.deleted = detail::delete_close_nodes(work, options.deletion_distance);
