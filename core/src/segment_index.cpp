@@ -9,7 +9,7 @@
 namespace mfp::core {
 
 SegmentIndex::SegmentIndex(std::vector<BoundarySegment> segments) : segments_(std::move(segments)) {
-  MFP_CHECK(!segments_.empty(), "SegmentIndex needs at least one segment");
+  if (segments_.empty()) return;  // every query answers "nothing there"
   std::vector<double> lengths;
   lengths.reserve(segments_.size());
   for (const auto& s : segments_) {
@@ -55,7 +55,7 @@ int SegmentIndex::row(double y) const {
 
 template <class Visit>
 void SegmentIndex::visit_box(const Box2& box, Visit&& visit) const {
-  if (!box.overlaps(bounds_)) return;
+  if (segments_.empty() || !box.overlaps(bounds_)) return;
   if (++current_stamp_ == 0) {
     std::fill(stamp_.begin(), stamp_.end(), 0u);
     current_stamp_ = 1;
@@ -114,6 +114,7 @@ double SegmentIndex::metric_distance(const Vec2& p, const Metric2& m, double rad
 }
 
 bool SegmentIndex::contains(const Vec2& p) const {
+  if (segments_.empty()) return false;
   if (!(p.y() > bounds_.lo.y() && p.y() < bounds_.hi.y() && p.x() > bounds_.lo.x())) return false;
   if (++current_stamp_ == 0) {
     std::fill(stamp_.begin(), stamp_.end(), 0u);

@@ -23,6 +23,8 @@ Expression::Expression(const std::string& text, const std::vector<std::string>& 
     // Forces the parse, so that syntax errors and unknown variables surface now.
     const auto& used = impl_->parser.GetUsedVar();
     constant_ = used.empty();
+    // A first evaluation completes the parse: unknown tokens surface here, not later.
+    (void)impl_->parser.Eval();
   } catch (const mu::Parser::exception_type& e) {
     std::ostringstream msg;
     msg << "cannot parse expression \"" << text << "\": " << e.GetMsg();

@@ -260,17 +260,21 @@ Domain Domain::build(Geometry geometry) {
     const int hit = d.sampled_.find_crossing(s.p0, s.p1, s.node0, s.node1);
     if (hit < 0 || hit == static_cast<int>(i)) continue;
     const std::string a = g.curves[seg_curve[i]].id, b = g.curves[seg_curve[hit]].id;
-    const Vec2 where_pt = 0.5 * (s.p0 + s.p1);
-    const SourceRef& ref = g.curves[seg_curve[i]].where;
-    if (seg_loop[i] >= 0 && seg_loop[i] == seg_loop[hit])
-      throw InputError(i < loop_segment_count && seg_loop[i] < static_cast<int>(g.loop_refs.size())
-                           ? g.loop_refs[seg_loop[i]]
-                           : ref,
-                       "loop intersects itself: curve '" + a + "' meets curve '" + b + "' near " + fmt_point(where_pt));
-    if (seg_loop[i] > 0 && seg_loop[hit] == 0)
-      throw InputError(g.loop_refs.size() > static_cast<std::size_t>(seg_loop[i]) ? g.loop_refs[seg_loop[i]] : ref,
-                       "hole crosses the outer loop: curve '" + a + "' meets curve '" + b + "' near " + fmt_point(where_pt));
-    throw InputError(ref, "curve '" + a + "' meets curve '" + b + "' near " + fmt_point(where_pt));
+    const std::string where_text = " near " + fmt_point(0.5 * (s.p0 + s.p1));
+    const int la = seg_loop[i], lb = seg_loop[hit];
+    auto loop_ref = [&](int l) -> const SourceRef& {
+      return l >= 0 && l < static_cast<int>(g.loop_refs.size()) ? g.loop_refs[l] : g.where;
+    };
+    if (la >= 0 && la == lb)
+      throw InputError(loop_ref(la), "loop intersects itself: curve '" + a + "' meets curve '" + b + "'" + where_text);
+    if (la >= 0 && lb >= 0) {
+      const int hole = std::max(la, lb), other = std::min(la, lb);
+      const std::string what = other == 0 ? "the outer loop" : "the hole loops[" + std::to_string(other) + "]";
+      throw InputError(loop_ref(hole), "hole crosses " + what + ": curve '" + a + "' meets curve '" + b + "'" + where_text);
+    }
+    const std::string crack = la < 0 ? a : b, other = la < 0 ? b : a;
+    throw InputError(g.curves[la < 0 ? seg_curve[i] : seg_curve[hit]].where,
+                     "crack '" + crack + "' meets curve '" + other + "'" + where_text);
   }
   d.sampled_loops_ = core::SegmentIndex(std::vector<core::BoundarySegment>(segs.begin(), segs.begin() + loop_segment_count));
 

@@ -1,0 +1,65 @@
+// Every generator case meets the paper's Table 2 bar and the generator's invariants.
+#include "mfp/io/case.hpp"
+#include "support.hpp"
+
+#include <gtest/gtest.h>
+
+namespace mfp {
+namespace {
+
+class GeneratorCase : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(GeneratorCase, MeetsTheQualityBarAndTheInvariants) {
+  const io::Case c = io::read_case(test::source_path("cases/generator/" + GetParam() + ".yaml"));
+  const generator::Domain domain = generator::Domain::build(c.geometry);
+  const generator::GeneratedCloud r = generator::generate(domain, *c.metric.field, c.generator);
+  const generator::QualityStats& q = r.summary.final_pass().quality;
+  RecordProperty("points", static_cast<int>(r.cloud.size()));
+  EXPECT_GT(q.interior, 300u);
+  // The paper's bar (Table 2).
+  EXPECT_GE(q.alpha_r, 0.80);
+  EXPECT_GE(q.fraction_nc_2_6, 0.80);
+  EXPECT_GE(q.fraction_alpha_06, 0.90);
+  // The metric's point count is met (ideal: integral of sqrt(det M)).
+  const double ratio = static_cast<double>(q.interior) / r.summary.ideal_count;
+  EXPECT_GT(ratio, 0.7);
+  EXPECT_LT(ratio, 1.3);
+  // Invariants: every interior node inside, none within 0.5 of another, boundary segments of
+  // equal metric length along every curve.
+  EXPECT_EQ(test::count_outside(r.cloud, domain), 0u);
+  EXPECT_EQ(test::count_close_pairs(r.cloud, r.boundary, 0.5), 0u);
+  EXPECT_LT(test::worst_segment_deviation(domain, *c.metric.field), 0.10);
+  // Numbering: control, boundary, interior.
+  for (std::size_t i = 1; i < r.cloud.size(); ++i) ASSERT_LE(r.cloud.kind[i - 1], r.cloud.kind[i]);
+}
+
+INSTANTIATE_TEST_SUITE_P(Cases, GeneratorCase,
+                         ::testing::Values("square-uniform", "plate-with-holes", "cracked-plate", "boundary-layer",
+                                           "fighter", "logo"));
+
+TEST(GeneratorCase, RefinementSequenceConvergesOnTheFighter) {
+  io::Case c = io::read_case(test::source_path("cases/generator/fighter.yaml"));
+  c.generator.refinements = 4;
+  const generator::Domain domain = generator::Domain::build(c.geometry);
+  const generator::GeneratedCloud r = generator::generate(domain, *c.metric.field, c.generator);
+  ASSERT_EQ(r.summary.passes.size(), 4u);
+  // Pass 1 has only the boundary as background; the last passes agree with each other.
+  const auto& p3 = r.summary.passes[2].quality;
+  const auto& p4 = r.summary.passes[3].quality;
+  EXPECT_GE(p4.alpha_r, 0.80);
+  EXPECT_GE(p4.fraction_nc_2_6, 0.80);
+  EXPECT_NEAR(static_cast<double>(p4.interior), static_cast<double>(p3.interior), 0.1 * static_cast<double>(p3.interior));
+  EXPECT_EQ(test::count_outside(r.cloud, domain), 0u);
+}
+
+TEST(GeneratorCase, SameCaseGivesTheSameCloudBitForBit) {
+  const io::Case c = io::read_case(test::source_path("cases/generator/cracked-plate.yaml"));
+  const generator::Domain domain = generator::Domain::build(c.geometry);
+  const auto a = generator::generate(domain, *c.metric.field, c.generator);
+  const auto b = generator::generate(domain, *c.metric.field, c.generator);
+  ASSERT_EQ(a.cloud.size(), b.cloud.size());
+  for (std::size_t i = 0; i < a.cloud.size(); ++i) ASSERT_EQ(a.cloud.uv[i], b.cloud.uv[i]);
+}
+
+}  // namespace
+}  // namespace mfp

@@ -1,0 +1,185 @@
+// The mfp command line: good runs write the documented files; every bad input gets one
+// line on stderr naming the file, line and key, exit code 2, and no output.
+#include "support.hpp"
+
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <sys/wait.h>
+
+namespace mfp {
+namespace {
+
+struct CliRun {
+  int code = -1;
+  std::string out, err;
+};
+
+CliRun run_mfp(const std::string& args, const std::filesystem::path& dir) {
+  const std::string out_file = (dir / "stdout.txt").string(), err_file = (dir / "stderr.txt").string();
+  const std::string cmd = std::string(MFP_BINARY) + " " + args + " >" + out_file + " 2>" + err_file;
+  const int status = std::system(cmd.c_str());
+  CliRun r;
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  auto slurp = [](const std::string& p) {
+    std::ifstream in(p);
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+  };
+  r.out = slurp(out_file);
+  r.err = slurp(err_file);
+  return r;
+}
+
+const char* kGood = R"(name: tiny
+geometry:
+  curves:
+    - {id: outer, type: polyline, points: [[0,0],[1,0],[1,1],[0,1]], closed: true}
+    - {id: hole, type: circle, center: [0.5, 0.5], radius: 0.2}
+  loops:
+    - [outer]
+    - [hole]
+metric:
+  h: 0.05
+)";
+
+TEST(Cli, GenerateWritesTheDocumentedFiles) {
+  const auto dir = test::temp_dir("cli-good");
+  const std::string path = test::write_file(dir / "tiny.yaml", kGood);
+  const CliRun r = run_mfp("generate " + path + " -o " + (dir / "out").string(), dir);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(r.out.rfind("generate: ", 0), 0u) << r.out;
+  EXPECT_NE(r.out.find("interior) in "), std::string::npos) << r.out;
+  for (const char* f : {"cloud.csv", "cloud.vtu", "cloud.svg", "summary.json"})
+    EXPECT_TRUE(std::filesystem::exists(dir / "out" / f)) << f;
+  std::ifstream csv(dir / "out" / "cloud.csv");
+  std::string header;
+  std::getline(csv, header);
+  EXPECT_EQ(header.rfind("id,kind,x,y,z,pu,pv,m11,m12,m22", 0), 0u);
+  std::size_t rows = 0;
+  for (std::string line; std::getline(csv, line);) ++rows;
+  EXPECT_GT(rows, 300u);
+  // Nothing temporary is left behind.
+  for (const auto& e : std::filesystem::directory_iterator(dir / "out"))
+    EXPECT_NE(e.path().extension(), ".tmp") << e.path();
+}
+
+TEST(Cli, CheckPrintsTheEstimate) {
+  const auto dir = test::temp_dir("cli-check");
+  const std::string path = test::write_file(dir / "tiny.yaml", kGood);
+  const CliRun r = run_mfp("check " + path, dir);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("about "), std::string::npos);
+  EXPECT_FALSE(std::filesystem::exists(dir / "out"));
+}
+
+TEST(Cli, SameCaseGivesByteIdenticalCloudCsv) {
+  const auto dir = test::temp_dir("cli-det");
+  const std::string path = test::write_file(dir / "tiny.yaml", kGood);
+  ASSERT_EQ(run_mfp("generate " + path + " -o " + (dir / "a").string(), dir).code, 0);
+  ASSERT_EQ(run_mfp("generate " + path + " -o " + (dir / "b").string(), dir).code, 0);
+  auto slurp = [](const std::filesystem::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+  };
+  EXPECT_EQ(slurp(dir / "a" / "cloud.csv"), slurp(dir / "b" / "cloud.csv"));
+}
+
+struct BadCase {
+  const char* name;
+  std::string yaml;
+  int line;          // the line the error must name
+  const char* key;   // the key the error must name
+  const char* text;  // a fragment of the message
+};
+
+const std::string kOuter = "    - {id: outer, type: polyline, points: [[0,0],[1,0],[1,1],[0,1]], closed: true}\n";
+std::string with_metric(const std::string& metric) {
+  return "geometry:\n  curves:\n" + kOuter + "  loops:\n    - [outer]\n" + metric;
+}
+std::string with_curves(const std::string& curves, const std::string& loops) {
+  return "geometry:\n  curves:\n" + curves + "  loops:\n" + loops + "metric: {h: 0.1}\n";
+}
+
+void PrintTo(const BadCase& bc, std::ostream* os) { *os << bc.name; }
+
+class CliBadInput : public ::testing::TestWithParam<BadCase> {};
+
+TEST_P(CliBadInput, OneLineExitTwoNoOutput) {
+  const BadCase& bc = GetParam();
+  const auto dir = test::temp_dir(std::string("cli-bad-") + bc.name);
+  const std::string path = test::write_file(dir / "case.yaml", bc.yaml);
+  test::write_file(dir / "bad.csv", "x,y,m11,m12,m22\n0,0,1,0\n");
+  for (const char* command : {"generate", "check"}) {
+    const std::string out_flag = std::string(command) == "generate" ? " -o " + (dir / "out").string() : "";
+    const CliRun r = run_mfp(std::string(command) + " " + path + out_flag, dir);
+    EXPECT_EQ(r.code, 2) << command << ": " << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    const std::string where = bc.line > 0 ? ":" + std::to_string(bc.line) + ":" : std::string(":");
+    EXPECT_NE(r.err.find(where), std::string::npos) << "line " << bc.line << " in: " << r.err;
+    EXPECT_NE(r.err.find(bc.key), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find(bc.text), std::string::npos) << r.err;
+    EXPECT_FALSE(std::filesystem::exists(dir / "out")) << "output written for a bad case";
+  }
+}
+
+const std::string kCurveAB = "    - {id: a, type: polyline, points: [[0,0],[1,0],[1,1],[0,1]], closed: true}\n";
+
+INSTANTIATE_TEST_SUITE_P(
+    Inputs, CliBadInput,
+    ::testing::Values(
+        BadCase{"unknown-key", with_metric("metric: {h: 0.1}\nsmoothing: 3\n"), 7, "smoothing", "unknown key"},
+        BadCase{"wrong-type", with_metric("metric: {h: 0.1}\ngenerator: {smoothing_sweeps: [1]}\n"), 7,
+                "generator.smoothing_sweeps", "expected a number"},
+        BadCase{"missing-key", "geometry:\n  curves:\n" + kOuter + "metric: {h: 0.1}\n", 2, "geometry.loops", "missing"},
+        BadCase{"open-loop", with_curves("    - {id: a, type: polyline, points: [[0,0],[1,0],[1,1]]}\n", "    - [a]\n"), 5,
+                "geometry.loops[0]", "not closed"},
+        BadCase{"self-intersecting", with_curves("    - {id: a, type: polyline, points: [[0,0],[1,1],[1,0],[0,1]], closed: true}\n", "    - [a]\n"),
+                5, "geometry.loops[0]", "intersects itself"},
+        BadCase{"hole-outside", with_curves(kCurveAB + "    - {id: h, type: circle, center: [3,3], radius: 0.2}\n", "    - [a]\n    - [h]\n"),
+                7, "geometry.loops[1]", "outside"},
+        BadCase{"hole-crossing", with_curves(kCurveAB + "    - {id: h, type: circle, center: [0,0.5], radius: 0.2}\n", "    - [a]\n    - [h]\n"),
+                7, "geometry.loops[1]", "crosses"},
+        BadCase{"zero-length", with_curves("    - {id: a, type: polyline, points: [[0,0],[1,0],[1,0],[0,1]], closed: true}\n", "    - [a]\n"),
+                3, "geometry.curves[0].points", "zero-length"},
+        BadCase{"nurbs-knots", with_curves("    - {id: n, type: nurbs, degree: 2, points: [[0,0],[1,1],[2,0]], knots: [0,0,0,1,1]}\n", "    - [n]\n"),
+                3, "geometry.curves[0].knots", "knots"},
+        BadCase{"nurbs-weights", with_curves("    - {id: n, type: nurbs, degree: 2, points: [[0,0],[1,1],[2,0]], weights: [1,1]}\n", "    - [n]\n"),
+                3, "geometry.curves[0].weights", "weight"},
+        BadCase{"nurbs-points", with_curves("    - {id: n, type: nurbs, degree: 2, points: [[0,0],[1,1]]}\n", "    - [n]\n"),
+                3, "geometry.curves[0].points", "points"},
+        BadCase{"h-not-positive", with_metric("metric: {h: 0}\n"), 6, "metric.h", "> 0"},
+        BadCase{"h-negative-somewhere", with_metric("metric: {h: \"0.05 - 0.1*x\"}\n"), 6, "metric.h", "> 0"},
+        BadCase{"non-spd", with_metric("metric: {tensor: {m11: 1, m12: 3, m22: 1}}\n"), 6, "metric.tensor", "positive definite"},
+        BadCase{"not-finite", with_metric("metric: {h: \"0.1*log(x - 0.3)\"}\n"), 6, "metric.h", "not finite"},
+        BadCase{"unparseable", with_metric("metric: {h: \"0.1*(x\"}\n"), 6, "metric.h", "cannot parse"},
+        BadCase{"unknown-variable", with_metric("metric: {h: \"0.1 + t\"}\n"), 6, "metric.h", "cannot parse"},
+        BadCase{"missing-background", with_metric("metric: {background: nowhere.csv}\n"), 6, "metric.background", "cannot open"},
+        BadCase{"malformed-background", with_metric("metric: {background: bad.csv}\n"), 2, "metric.background", "fields"},
+        BadCase{"too-many-points", with_metric("metric: {h: 0.001}\ngenerator: {max_points: 1000}\n"), 7,
+                "generator.max_points", "more than generator.max_points"},
+        BadCase{"a-billion-points", with_metric("metric: {h: 3e-5}\n"), 0, "generator.max_points", "about 1"}),
+    [](const ::testing::TestParamInfo<BadCase>& param_info) {
+      std::string n = param_info.param.name;
+      std::replace(n.begin(), n.end(), '-', '_');
+      return n;
+    });
+
+TEST(Cli, BadFlagsAndMissingFilesExitTwo) {
+  const auto dir = test::temp_dir("cli-flags");
+  for (const std::string args : {"generate", "generate --no-such-flag x.yaml", "frobnicate", "generate /no/such/case.yaml"}) {
+    const CliRun r = run_mfp(args, dir);
+    EXPECT_EQ(r.code, 2) << args << ": " << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << args << ": " << r.err;
+  }
+  EXPECT_NE(run_mfp("generate /no/such/case.yaml", dir).err.find("/no/such/case.yaml"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace mfp

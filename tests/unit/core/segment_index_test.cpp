@@ -1,0 +1,95 @@
+// The boundary segment grid against brute force (crossings, metric distance, inside test).
+#include "mfp/core/segment_index.hpp"
+
+#include "mfp/core/predicates.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <random>
+
+namespace mfp::core {
+namespace {
+
+// A star-shaped polygon with a hole: random radii around two centres.
+std::vector<BoundarySegment> star_with_hole(std::mt19937& rng) {
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::vector<BoundarySegment> segs;
+  auto ring = [&](Vec2 c, double r0, int n, bool cw, int first_id) {
+    std::vector<Vec2> p;
+    for (int k = 0; k < n; ++k) {
+      const double t = 2 * std::numbers::pi * k / n * (cw ? -1 : 1);
+      const double r = r0 * (0.7 + 0.3 * u(rng));
+      p.emplace_back(c.x() + r * std::cos(t), c.y() + r * std::sin(t));
+    }
+    for (int k = 0; k < n; ++k) segs.push_back({first_id + k, first_id + (k + 1) % n, p[k], p[(k + 1) % n]});
+  };
+  ring(Vec2(0, 0), 1.0, 300, false, 0);
+  ring(Vec2(0.1, 0.05), 0.3, 80, true, 300);
+  return segs;
+}
+
+TEST(SegmentIndex, CrossingsMatchBruteForce) {
+  std::mt19937 rng(5);
+  const auto segs = star_with_hole(rng);
+  const SegmentIndex index(segs);
+  std::uniform_real_distribution<double> u(-1.2, 1.2);
+  for (int k = 0; k < 20000; ++k) {
+    const Vec2 p(u(rng), u(rng));
+    const Vec2 q = p + 0.05 * Vec2(u(rng), u(rng));
+    bool want = false;
+    for (const auto& s : segs) want = want || segments_intersect(p, q, s.p0, s.p1);
+    ASSERT_EQ(index.crosses(p, q), want) << k;
+  }
+}
+
+TEST(SegmentIndex, IncidentSegmentsAreSkippedAtTheirNode) {
+  std::mt19937 rng(6);
+  const auto segs = star_with_hole(rng);
+  const SegmentIndex index(segs);
+  const Vec2 a = segs[10].p0;  // node 10
+  const Vec2 inward = -0.02 * a.normalized();
+  EXPECT_FALSE(index.crosses(a, a + inward, 10, -1));
+  EXPECT_TRUE(index.crosses(a, a + inward, -1, -1));  // without the node id it touches
+  EXPECT_TRUE(index.crosses(a, a - 2.0 * a, 10, -1)); // a long segment leaves the domain elsewhere
+}
+
+TEST(SegmentIndex, MetricDistanceMatchesBruteForce) {
+  std::mt19937 rng(8);
+  const auto segs = star_with_hole(rng);
+  const SegmentIndex index(segs);
+  std::uniform_real_distribution<double> u(-1.2, 1.2);
+  for (int k = 0; k < 3000; ++k) {
+    const Vec2 p(u(rng), u(rng));
+    const Metric2 m = Metric2::from_spacing(0.05 + 0.02 * u(rng), 0.01, u(rng));
+    double want = INFINITY;
+    for (const auto& s : segs) want = std::min(want, m.distance_to_segment(p, s.p0, s.p1));
+    const double got = index.metric_distance(p, m, 3.0);
+    if (want <= 3.0) ASSERT_DOUBLE_EQ(got, want);
+    else ASSERT_TRUE(std::isinf(got));
+  }
+}
+
+TEST(SegmentIndex, ContainsMatchesBruteForceEvenOdd) {
+  std::mt19937 rng(9);
+  const auto segs = star_with_hole(rng);
+  const SegmentIndex index(segs);
+  std::uniform_real_distribution<double> u(-1.2, 1.2);
+  for (int k = 0; k < 20000; ++k) {
+    const Vec2 p(u(rng), u(rng));
+    int crossings = 0;
+    for (const auto& s : segs) {
+      if ((s.p0.y() > p.y()) != (s.p1.y() > p.y())) {
+        const double x = s.p0.x() + (p.y() - s.p0.y()) * (s.p1.x() - s.p0.x()) / (s.p1.y() - s.p0.y());
+        if (x < p.x()) ++crossings;
+      }
+    }
+    ASSERT_EQ(index.contains(p), crossings % 2 == 1) << p.transpose();
+  }
+  // Points on a segment are not inside.
+  EXPECT_FALSE(index.contains(segs[3].p0));
+}
+
+}  // namespace
+}  // namespace mfp::core

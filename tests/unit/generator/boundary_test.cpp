@@ -1,0 +1,100 @@
+// Control points and boundary segments: numbering, metric lengths, crack sides.
+#include "mfp/generator/boundary.hpp"
+
+#include "support.hpp"
+
+#include <gtest/gtest.h>
+
+namespace mfp::generator {
+namespace {
+
+class GradedField final : public core::MetricField {
+ public:
+  core::Metric2 at(const Vec2& p) const override { return core::Metric2::isotropic(0.01 + 0.1 * p.x() * p.x()); }
+};
+
+Domain plate_with_crack() {
+  Geometry g;
+  Curve outer;
+  outer.id = "outer";
+  const std::vector<Vec2> pts{{0, 0}, {1, 0}, {1, 1}, {0, 1}, {0, 0.5}, {0, 0}};
+  for (std::size_t i = 0; i + 1 < pts.size(); ++i) outer.pieces.push_back(NurbsCurve::line(pts[i], pts[i + 1]));
+  Curve crack;
+  crack.id = "crack";
+  crack.pieces.push_back(NurbsCurve::line({0, 0.5}, {0.5, 0.5}));
+  Curve hole;
+  hole.id = "hole";
+  hole.pieces.push_back(NurbsCurve::circle({0.7, 0.25}, 0.1));
+  g.curves = {outer, crack, hole};
+  g.loops = {{{0, false, {}}}, {{2, false, {}}}};
+  g.cracks = {{1, false, {}}};
+  return Domain::build(g);
+}
+
+TEST(Boundary, ControlPointsComeFirstAndSegmentsHaveEqualMetricLength) {
+  const Domain d = plate_with_crack();
+  const GradedField field;
+  const BoundaryNodes b = discretize_boundary(d, field);
+  bool seen_boundary = false;
+  for (auto k : b.cloud.kind) {
+    if (k == core::NodeKind::Boundary) seen_boundary = true;
+    if (seen_boundary) {
+      EXPECT_NE(k, core::NodeKind::Control);
+    }
+  }
+  // 5 polyline corners + crack tip + circle start.
+  EXPECT_EQ(b.cloud.count(core::NodeKind::Control), 7u);
+  EXPECT_LT(test::worst_segment_deviation(d, field), 0.02);
+  // Segment metric lengths are ~1: the node count of each piece is its rounded length.
+  for (const auto& cut : b.cuts) {
+    const auto& curve = d.geometry().curves[cut.curve].pieces[cut.piece];
+    const double total = metric_length(curve, field, curve.t_min(), curve.t_max(), 2000);
+    const double segments = static_cast<double>(cut.t.size() - 1);
+    EXPECT_LE(std::abs(total - segments), std::max(0.5 + 1e-6, 0.02 * total)) << d.geometry().curves[cut.curve].id;
+  }
+}
+
+TEST(Boundary, CrackIsSeenFromBothSides) {
+  const Domain d = plate_with_crack();
+  const core::UniformMetricField field(core::Metric2::isotropic(0.05));
+  const BoundaryNodes b = discretize_boundary(d, field);
+  int above = 0, below = 0, on = 0;
+  const int crack_curve = 1;
+  for (std::size_t i = 0; i < b.cloud.size(); ++i) {
+    if (b.cloud.curve[i] != crack_curve) continue;
+    const double y = b.cloud.uv[i].y();
+    if (y > 0.5) ++above;
+    else if (y < 0.5) ++below;
+    else ++on;
+    if (b.cloud.kind[i] == core::NodeKind::Boundary) {
+      EXPECT_NEAR(std::abs(y - 0.5), 1e-4 * 0.05, 1e-12);
+      // The normal points out of the domain, into the crack.
+      EXPECT_NEAR(b.cloud.normal[i].y(), y > 0.5 ? -1.0 : 1.0, 1e-12);
+    }
+  }
+  EXPECT_EQ(above, below);
+  EXPECT_EQ(above, 9);  // 10 segments on each side
+  EXPECT_EQ(on, 1);     // the tip (the mouth belongs to the outer curve)
+  // The crack is part of the outer loop: one loop for the outer boundary, one for the hole.
+  EXPECT_EQ(b.loops.size(), 2u);
+  // Boundary segments form closed loops: every node has one successor.
+  EXPECT_EQ(b.segments.size(), b.loops[0].size() + b.loops[1].size());
+}
+
+TEST(Boundary, NormalsAreOutwardUnitVectors) {
+  const Domain d = plate_with_crack();
+  const core::UniformMetricField field(core::Metric2::isotropic(0.05));
+  const BoundaryNodes b = discretize_boundary(d, field);
+  for (std::size_t i = 0; i < b.cloud.size(); ++i) {
+    EXPECT_NEAR(b.cloud.normal[i].norm(), 1.0, 1e-12);
+    // A small step along the normal leaves the domain, one against it enters.
+    const Vec2 p = b.cloud.uv[i];
+    const Vec2 n = b.cloud.normal[i];
+    if (b.cloud.curve[i] == 1) continue;  // crack faces: both sides are inside
+    EXPECT_FALSE(d.contains(p + 1e-3 * n)) << i;
+    EXPECT_TRUE(d.contains(p - 1e-3 * n)) << i;
+  }
+}
+
+}  // namespace
+}  // namespace mfp::generator

@@ -1,0 +1,118 @@
+// Each phase of the generator keeps its invariant.
+#include "phases.hpp"
+
+#include "mfp/generator/boundary.hpp"
+#include "support.hpp"
+
+#include <gtest/gtest.h>
+
+#include <numbers>
+
+namespace mfp::generator {
+namespace {
+
+using detail::WorkCloud;
+constexpr double kDeg = std::numbers::pi / 180.0;
+
+TEST(Offsetting, TableOneAngles) {
+  EXPECT_EQ(detail::offset_angles(90 * kDeg).size(), 1u);
+  EXPECT_NEAR(detail::offset_angles(180 * kDeg)[0], 90 * kDeg, 1e-15);
+  const auto a = detail::offset_angles(270 * kDeg);
+  ASSERT_EQ(a.size(), 2u);
+  EXPECT_NEAR(a[0], 90 * kDeg, 1e-15);
+  EXPECT_NEAR(a[1], 180 * kDeg, 1e-15);
+  const auto t = detail::offset_angles(360 * kDeg);  // a crack tip
+  ASSERT_EQ(t.size(), 4u);
+  EXPECT_NEAR(t[1], 135 * kDeg, 1e-15);
+  EXPECT_NEAR(t[2], 225 * kDeg, 1e-15);
+  EXPECT_NEAR(t[3], 270 * kDeg, 1e-15);
+}
+
+struct Fixture {
+  Domain domain;
+  std::unique_ptr<core::MetricField> field;
+  BoundaryNodes boundary;
+};
+
+class Graded final : public core::MetricField {
+ public:
+  core::Metric2 at(const Vec2& p) const override {
+    return core::Metric2::from_spacing(0.06, 0.01 + 0.1 * p.y(), 0.3 * p.x());
+  }
+};
+
+Fixture make_fixture() {
+  Geometry g;
+  Curve outer;
+  outer.id = "outer";
+  const std::vector<Vec2> pts{{0, 0}, {1, 0}, {1, 0.6}, {0.4, 1}, {0, 1}, {0, 0}};
+  for (std::size_t i = 0; i + 1 < pts.size(); ++i) outer.pieces.push_back(NurbsCurve::line(pts[i], pts[i + 1]));
+  Curve hole;
+  hole.id = "hole";
+  hole.pieces.push_back(NurbsCurve::circle({0.5, 0.45}, 0.15));
+  g.curves = {outer, hole};
+  g.loops = {{{0, false, {}}}, {{1, false, {}}}};
+  Fixture f{Domain::build(g), std::make_unique<Graded>(), {}};
+  f.boundary = discretize_boundary(f.domain, *f.field);
+  return f;
+}
+
+core::PointCloud as_cloud(const WorkCloud& w, const Fixture& f) { return w.extract(f.boundary.cloud); }
+
+TEST(Phases, EachPhaseKeepsItsInvariant) {
+  const Fixture f = make_fixture();
+  WorkCloud w(f.boundary, *f.field, f.domain.bounds().inflated(0.01), 1'000'000);
+
+  // Offsetting: every new node inside and at metric distance >= 0.5 from the boundary.
+  const std::size_t created = detail::offset_boundary(w, f.boundary.loops, 3, 0.75);
+  EXPECT_GT(created, 100u);
+  core::PointCloud c = as_cloud(w, f);
+  EXPECT_EQ(test::count_outside(c, f.domain), 0u);
+  const core::SegmentIndex segs(f.boundary.segments);
+  for (std::size_t i = 0; i < c.size(); ++i)
+    if (c.kind[i] == core::NodeKind::Interior) {
+      ASSERT_GE(segs.metric_distance(c.uv[i], c.metric[i], 0.5), 0.5);
+    }
+
+  // Node deletion: no visible pair closer than the deletion distance.
+  detail::delete_close_nodes(w, 0.5);
+  c = as_cloud(w, f);
+  EXPECT_EQ(test::count_close_pairs(c, f.boundary.segments, 0.5), 0u);
+
+  // Node insertion adds nodes and keeps the spacing; the result fills the domain.
+  std::size_t passes = 0;
+  const std::size_t before = w.alive_interior();
+  detail::insert_nodes(w, 0.75, 0.01, 100, passes);
+  EXPECT_GE(w.alive_interior(), before);
+  EXPECT_GE(passes, 1u);
+  c = as_cloud(w, f);
+  EXPECT_EQ(test::count_close_pairs(c, f.boundary.segments, 0.5), 0u);
+  EXPECT_EQ(test::count_outside(c, f.domain), 0u);
+  const QualityStats q0 = summarize_quality(c, measure_quality(c, f.boundary.segments, 1.25));
+
+  // Smoothing: moves only improve alpha(1.25, p), keep every node inside and spaced.
+  const std::size_t moves = detail::smooth_points(w, 1.25, 4, 0.5);
+  EXPECT_GT(moves, 0u);
+  c = as_cloud(w, f);
+  EXPECT_EQ(test::count_close_pairs(c, f.boundary.segments, 0.5), 0u);
+  EXPECT_EQ(test::count_outside(c, f.domain), 0u);
+  const QualityStats q1 = summarize_quality(c, measure_quality(c, f.boundary.segments, 1.25));
+  EXPECT_GT(q1.alpha_r, q0.alpha_r);
+}
+
+TEST(Phases, InsertionFillsAnEmptyDomainFromOneSeed) {
+  const Fixture f = make_fixture();
+  WorkCloud w(f.boundary, *f.field, f.domain.bounds().inflated(0.01), 1'000'000);
+  w.add({0.2, 0.2}, f.field->at({0.2, 0.2}));
+  std::size_t passes = 0;
+  detail::insert_nodes(w, 0.75, 1e-9, 1000, passes);
+  const core::PointCloud c = as_cloud(w, f);
+  EXPECT_EQ(test::count_outside(c, f.domain), 0u);
+  // Filled: the count is within 40% of the metric's ideal count.
+  const double ideal = estimate_ideal_count(f.domain, *f.field);
+  EXPECT_GT(static_cast<double>(w.alive_interior()), 0.6 * ideal);
+  EXPECT_LT(static_cast<double>(w.alive_interior()), 1.4 * ideal);
+}
+
+}  // namespace
+}  // namespace mfp::generator

@@ -1,0 +1,56 @@
+#include "mfp/io/writers.hpp"
+
+#include "support.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+namespace mfp::io {
+namespace {
+
+TEST(Writers, FormatDoubleRoundTrips) {
+  for (double v : {0.1, 1.0 / 3.0, -2.5e-300, 6.02214076e23, 0.0}) EXPECT_EQ(std::stod(format_double(v)), v);
+}
+
+TEST(Writers, CloudCsvHasTheDocumentedColumns) {
+  core::PointCloud c;
+  c.curve_names = {"outer"};
+  c.add({0.5, 0.25}, {0.5, 0.25, 0}, core::NodeKind::Control, 0, {0, -1}, core::Metric2(4, 0, 4));
+  c.add({0.1, 0.2}, {0.1, 0.2, 0}, core::NodeKind::Interior, -1, {0, 0}, core::Metric2(100, 1, 100));
+  generator::NodeQuality q;
+  q.alpha = {0.01, 0.9};
+  q.nc = {0, 4};
+  const std::string csv = cloud_csv(c, q);
+  std::istringstream in(csv);
+  std::string header, row0, row1;
+  std::getline(in, header);
+  std::getline(in, row0);
+  std::getline(in, row1);
+  EXPECT_EQ(header, "id,kind,x,y,z,pu,pv,m11,m12,m22,curve,nx,ny,alpha,nc");
+  EXPECT_EQ(row0, "0,control,0.5,0.25,0,0.5,0.25,4,0,4,outer,0,-1,0.01,0");
+  EXPECT_EQ(row1, "1,interior,0.1,0.2,0,0.1,0.2,100,1,100,,0,0,0.9,4");
+}
+
+TEST(Writers, OutputSetWritesNothingUntilCommitted) {
+  const auto dir = test::temp_dir("outset");
+  {
+    OutputSet out(dir / "run");
+    out.add("a.txt", "hello");
+    EXPECT_FALSE(std::filesystem::exists(dir / "run" / "a.txt"));
+  }  // dropped without commit: the temporary is removed
+  EXPECT_FALSE(std::filesystem::exists(dir / "run" / "a.txt"));
+  EXPECT_TRUE(std::filesystem::is_empty(dir / "run"));
+  OutputSet out(dir / "run");
+  out.add("a.txt", "hello");
+  out.commit();
+  std::ifstream in(dir / "run" / "a.txt");
+  std::string s;
+  in >> s;
+  EXPECT_EQ(s, "hello");
+}
+
+}  // namespace
+}  // namespace mfp::io
