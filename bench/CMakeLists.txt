@@ -1,1 +1,3 @@
-
+add_executable(generator_bench generator_bench.cpp)
+target_link_libraries(generator_bench PRIVATE mfp_generator mfp_core benchmark::benchmark)
+mfp_set_warnings(generator_bench)

@@ -27,9 +27,10 @@ std::size_t insert_nodes(WorkCloud& cloud, double min_distance, double stop_frac
       const core::Principal pr = cloud.metric(p).principal();
       const Vec2 candidates[4] = {pp - pr.h2 * pr.e2, pp + pr.h1 * pr.e1, pp + pr.h2 * pr.e2, pp - pr.h1 * pr.e1};
       for (const Vec2& q : candidates) {
-        if (!cloud.can_reach(p, q)) continue;
+        // Cheapest rejection first: in a filled region the node test fails at once.
         const Metric2 mq = cloud.field().at(q);
-        if (!cloud.clear_of_boundary(q, mq, 0.5) || !cloud.clear_of_nodes(q, mq, min_distance)) continue;
+        if (!cloud.clear_of_nodes(q, mq, min_distance)) continue;
+        if (!cloud.can_reach(p, q) || !cloud.clear_of_boundary(q, mq, 0.5)) continue;
         created.push_back(cloud.add(q, mq));
       }
     }

@@ -4,7 +4,8 @@
 // metric length 1 from q_i towards p). The candidate is the centroid of the p_i; it is
 // accepted only when the move crosses no boundary and alpha(r, p) grows.
 // Reading: an accepted position must also keep the generator's invariants (metric distance
-// >= 0.5 from the boundary and pair distance >= 0.5 from every node). Sweeps visit nodes in
+// >= 0.5 from the boundary and pair distance >= 0.5 from every node), and a move shorter
+// than 1e-3 metric units is not made. Sweeps visit nodes in
 // id order and move them at once (Gauss-Seidel), so the result is deterministic.
 #include "phases.hpp"
 
@@ -31,7 +32,8 @@ std::size_t smooth_points(WorkCloud& cloud, double r, int sweeps, double min_dis
         target += pq + (pp - pq) / mp.distance(pp, pq);
       }
       target /= static_cast<double>(neighbours.size());
-      if ((target - pp).norm() == 0.0 || !cloud.can_reach(p, target)) continue;
+      // A node already at its ideal place stays (moves under 1e-3 metric units are skipped).
+      if (mp.distance(pp, target) < 1e-3 || !cloud.can_reach(p, target)) continue;
       const Metric2 mt = cloud.field().at(target);
       if (!cloud.clear_of_boundary(target, mt, 0.5) || !cloud.clear_of_nodes(target, mt, min_distance, p)) continue;
       const double before = local_quality(cloud, pp, mp, r, p).alpha;
