@@ -29,7 +29,7 @@ geometry:
     - [bay_right]
 metric:
   # h1 along the fuselage (angle 0), h2 across it: stretching up to 3.5 on the axis.
-  spacing: {h1: "0.21", h2: "min(0.21, 0.06 + 0.07*abs(y))", angle: "0"}
+  spacing: {h1: "0.15", h2: "min(0.15, 0.04 + 0.05*abs(y))", angle: "0"}
 generator:
   refinements: 1
 output:
