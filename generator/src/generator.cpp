@@ -132,6 +132,7 @@ PassResult run_pass(const Domain& domain, const core::MetricField& field, const 
   clock.restart();
   pass.inserted = detail::insert_nodes(work, options.insertion_distance, options.insertion_stop_fraction, options.max_insertion_passes,
                                        pass.insertion_passes);
+  work.compact_in_space_order();
   pass.times.add("insertion", clock.seconds());
   clock.restart();
   pass.smoothing_moves = detail::smooth_points(work, options.smoothing_r, options.smoothing_sweeps, options.deletion_distance);

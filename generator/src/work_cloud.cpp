@@ -2,11 +2,14 @@
 
 #include "mfp/core/error.hpp"
 
+#include <algorithm>
+#include <cstdint>
+
 namespace mfp::generator::detail {
 
 WorkCloud::WorkCloud(const BoundaryNodes& boundary, const core::MetricField& field, const core::Box2& bounds,
                      std::size_t max_nodes)
-    : field_(field), segments_(boundary.segments), index_(bounds), max_nodes_(max_nodes) {
+    : field_(field), segments_(boundary.segments), bounds_(bounds), index_(bounds), max_nodes_(max_nodes) {
   const core::PointCloud& b = boundary.cloud;
   boundary_count_ = b.size();
   pos_ = b.uv;
@@ -48,13 +51,50 @@ void WorkCloud::move(int id, const Vec2& p, const Metric2& m) {
 bool WorkCloud::clear_of_nodes(const Vec2& p, const Metric2& m, double limit, int ignore) const {
   // A pair distance 0.5 (l(m) + l(M_q)) < limit needs l(m) < 2 limit: the ellipse of
   // radius 2 limit around p holds every node that can violate it.
-  bool clear = true;
   const Vec2 half = m.ellipse_half_widths(2.0 * limit);
-  index_.query_box(core::Box2::around(p, half.x(), half.y()), [&](int id, const Vec2& q) {
-    if (!clear || id == ignore) return;
-    if (pair_distance(p, m, q, metric_[id]) < limit) clear = false;
+  return index_.query_box_until(core::Box2::around(p, half.x(), half.y()), [&](int id, const Vec2& q) {
+    return id == ignore || !(pair_distance(p, m, q, metric_[id]) < limit);
   });
-  return clear;
+}
+
+namespace {
+// Interleaves the bits of two 21-bit integers.
+std::uint64_t morton(std::uint32_t x, std::uint32_t y) {
+  auto spread = [](std::uint64_t v) {
+    v &= 0x1fffff;
+    v = (v | v << 32) & 0x1f00000000ffffULL;
+    v = (v | v << 16) & 0x1f0000ff0000ffULL;
+    v = (v | v << 8) & 0x100f00f00f00f00fULL;
+    v = (v | v << 4) & 0x10c30c30c30c30c3ULL;
+    v = (v | v << 2) & 0x1249249249249249ULL;
+    return v;
+  };
+  return spread(x) | (spread(y) << 1);
+}
+}  // namespace
+
+void WorkCloud::compact_in_space_order() {
+  const double scale = static_cast<double>((1u << 21) - 1);
+  const Vec2 lo = bounds_.lo, size = bounds_.size();
+  std::vector<std::pair<std::uint64_t, int>> order;
+  order.reserve(alive_interior_);
+  for (std::size_t id = boundary_count_; id < pos_.size(); ++id) {
+    if (!alive_[id]) continue;
+    const Vec2 f = (pos_[id] - lo).cwiseQuotient(size).cwiseMax(0.0).cwiseMin(1.0) * scale;
+    order.emplace_back(morton(static_cast<std::uint32_t>(f.x()), static_cast<std::uint32_t>(f.y())), static_cast<int>(id));
+  }
+  std::sort(order.begin(), order.end());
+  std::vector<Vec2> pos(pos_.begin(), pos_.begin() + boundary_count_);
+  std::vector<Metric2> metric(metric_.begin(), metric_.begin() + boundary_count_);
+  for (const auto& [key, id] : order) {
+    pos.push_back(pos_[id]);
+    metric.push_back(metric_[id]);
+  }
+  pos_ = std::move(pos);
+  metric_ = std::move(metric);
+  alive_.assign(pos_.size(), 1);
+  index_ = core::PointIndex(bounds_);
+  for (std::size_t i = 0; i < pos_.size(); ++i) index_.insert(static_cast<int>(i), pos_[i]);
 }
 
 core::PointCloud WorkCloud::extract(const core::PointCloud& boundary_cloud) const {

@@ -70,12 +70,18 @@ class WorkCloud {
     });
   }
 
+  // Drops deleted nodes and renumbers the interior nodes along a Morton (Z-order) curve, so
+  // that nodes close in space are close in memory (and in the final numbering). Rebuilds
+  // the spatial index in that order.
+  void compact_in_space_order();
+
   // The alive nodes as a cloud: control, boundary, then interior in id order.
   core::PointCloud extract(const core::PointCloud& boundary_cloud) const;
 
  private:
   const core::MetricField& field_;
   core::SegmentIndex segments_;
+  core::Box2 bounds_;
   core::PointIndex index_;
   std::vector<Vec2> pos_;
   std::vector<Metric2> metric_;

@@ -25,7 +25,16 @@ class PointIndex {
   // Calls visit(id, position) for every stored point inside the closed box.
   template <class Visit>
   void query_box(const Box2& box, Visit&& visit) const {
-    if (nodes_.empty()) return;
+    query_box_until(box, [&](int id, const Vec2& p) {
+      visit(id, p);
+      return true;
+    });
+  }
+
+  // As query_box, but stops as soon as visit returns false; returns false when it stopped.
+  template <class Visit>
+  bool query_box_until(const Box2& box, Visit&& visit) const {
+    if (nodes_.empty()) return true;
     int stack[128];
     int top = 0;
     stack[top++] = 0;
@@ -34,11 +43,12 @@ class PointIndex {
       if (!node.box.overlaps(box)) continue;
       if (node.first_child < 0) {
         for (const Entry& e : node.entries)
-          if (box.contains(e.p)) visit(e.id, e.p);
+          if (box.contains(e.p) && !visit(e.id, e.p)) return false;
       } else {
         for (int k = 0; k < 4; ++k) stack[top++] = node.first_child + k;
       }
     }
+    return true;
   }
 
  private:
