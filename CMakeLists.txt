@@ -23,9 +23,11 @@ find_package(yaml-cpp REQUIRED)
 find_package(muparser REQUIRED)
 find_package(nanoflann REQUIRED)
 find_package(CLI11 REQUIRED)
+find_package(OpenMP REQUIRED)
 
 add_subdirectory(core)
 add_subdirectory(generator)
+add_subdirectory(solver)
 add_subdirectory(io)
 add_subdirectory(app)
 

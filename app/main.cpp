@@ -1,16 +1,20 @@
 // mfp: the command line. Sample runs:
 //   mfp check cases/generator/plate-with-holes.yaml
 //   mfp generate cases/generator/plate-with-holes.yaml -o out/plate
+//   mfp solve cases/solver/poisson-square.yaml
 // Exit codes: 0 success, 2 bad input (one line on stderr naming file:line:column and the
-// key), 1 an internal error.
+// key), 3 a numerical failure (reported, nothing written), 1 an internal error.
 #include "mfp/core/error.hpp"
 #include "mfp/generator/generator.hpp"
 #include "mfp/io/case.hpp"
 #include "mfp/io/writers.hpp"
+#include "mfp/solver/solver.hpp"
 
 #include <CLI/CLI.hpp>
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
+
+#include <omp.h>
 
 #include <cmath>
 #include <cstdio>
@@ -48,14 +52,67 @@ int run_check(const std::string& path) {
   return 0;
 }
 
-int run_generate(const std::string& path, const std::string& out_dir) {
-  Loaded l = load(path);
-  mfp::generator::GeneratedCloud result;
+mfp::generator::GeneratedCloud generate_cloud(const Loaded& l) {
+  spdlog::info("generator: refinements {}, smoothing_sweeps {}, max_points {}, measure_r {}, smoothing_r {}",
+               l.c.generator.refinements, l.c.generator.smoothing_sweeps, l.c.generator.max_points,
+               l.c.generator.measure_r, l.c.generator.smoothing_r);
   try {
-    result = mfp::generator::generate(l.domain, *l.c.metric.field, l.c.generator);
+    return mfp::generator::generate(l.domain, *l.c.metric.field, l.c.generator);
   } catch (const InputError& e) {
     throw l.c.locate(e);
   }
+}
+
+int run_solve(const std::string& path, const std::string& out_dir) {
+  Loaded l = load(path);
+  if (!l.c.problem) throw InputError(l.c.ref("problem"), "mfp solve needs a problem section (see docs/case-files.md)");
+  const mfp::generator::GeneratedCloud result = generate_cloud(l);
+  std::printf("%s\n", result.summary.brief_report().c_str());
+  mfp::solver::Solution sol;
+  try {
+    const mfp::solver::Problem problem = mfp::io::make_problem(l.c, l.domain.size());
+    spdlog::info("solver: stencil_size {}, basis {}, linear_solver {}", l.c.solver.stencil_size,
+                 l.c.solver.basis_size() == 6 ? "quadratic" : "cubic", static_cast<int>(l.c.solver.linear_solver));
+    sol = mfp::solver::solve(result.cloud, problem, l.c.solver);
+  } catch (const InputError& e) {
+    throw l.c.locate(e);
+  }
+  std::printf("%s\n", sol.summary.brief_report().c_str());
+  if (!sol.summary.converged) {
+    std::fprintf(stderr, "mfp: %s: the solve failed: %s\n", path.c_str(), sol.summary.message.c_str());
+    return 3;
+  }
+  std::vector<double> exact, err;
+  mfp::solver::ErrorNorms norms;
+  mfp::io::NodeColumns columns{{"uh", &sol.u}};
+  if (l.c.problem->exact) {
+    exact = mfp::io::exact_at(l.c, result.cloud);
+    err.resize(exact.size());
+    for (std::size_t i = 0; i < exact.size(); ++i) err[i] = sol.u[i] - exact[i];
+    norms = mfp::solver::error_norms(sol.u, exact);
+    columns.push_back({"uexact", &exact});
+    columns.push_back({"err", &err});
+    std::printf("errors: max %.3e (relative %.3e), rms %.3e (relative %.3e)\n", norms.max_abs, norms.max_rel,
+                norms.rms_abs, norms.rms_rel);
+  }
+  const std::string dir = out_dir.empty() ? l.c.output_dir : out_dir;
+  mfp::io::OutputSet out(dir);
+  out.add("cloud.csv", mfp::io::cloud_csv(result.cloud, result.quality, columns));
+  out.add("solution.vtu", mfp::io::cloud_vtu(result.cloud, result.quality, columns));
+  out.add("cloud.svg", mfp::io::cloud_svg(result.cloud, result.quality, result.boundary,
+                                          l.c.name + ": " + std::to_string(result.cloud.size()) + " points"));
+  nlohmann::json summary;
+  summary["case"] = l.c.name;
+  summary["generator"] = mfp::io::generator_summary_json(result, l.c.name);
+  summary["solve"] = mfp::io::solve_summary_json(sol.summary, exact.empty() ? nullptr : &norms);
+  out.add("summary.json", summary.dump(2) + "\n");
+  out.commit();
+  return 0;
+}
+
+int run_generate(const std::string& path, const std::string& out_dir) {
+  Loaded l = load(path);
+  const mfp::generator::GeneratedCloud result = generate_cloud(l);
   const std::string dir = out_dir.empty() ? l.c.output_dir : out_dir;
   mfp::io::OutputSet out(dir);
   out.add("cloud.csv", mfp::io::cloud_csv(result.cloud, result.quality));
@@ -79,6 +136,7 @@ int main(int argc, char** argv) {
 
   CLI::App app{"mfp: metric finite points (adaptive meshless computation)"};
   app.require_subcommand(1);
+  app.fallthrough();  // global options (-v, -j) may follow the subcommand
   bool verbose = false;
   app.add_flag("-v,--verbose", verbose, "log progress to stderr");
   std::string case_path, out_dir;
@@ -86,6 +144,12 @@ int main(int argc, char** argv) {
   CLI::App* gen = app.add_subcommand("generate", "generate the point cloud of a case");
   gen->add_option("case", case_path, "case file (YAML)")->required();
   gen->add_option("-o,--output", out_dir, "output folder (overrides output.dir)");
+  CLI::App* solve = app.add_subcommand("solve", "generate the cloud of a case and solve its problem");
+  solve->add_option("case", case_path, "case file (YAML)")->required();
+  solve->add_option("-o,--output", out_dir, "output folder (overrides output.dir)");
+  int threads = 0;
+  app.add_option("-j,--threads", threads, "threads for parallel phases (default: OMP_NUM_THREADS or all cores)")
+      ->check(CLI::Range(1, 1024));
   CLI::App* check = app.add_subcommand("check", "validate a case and estimate its point count");
   check->add_option("case", case_path, "case file (YAML)")->required();
 
@@ -102,7 +166,9 @@ int main(int argc, char** argv) {
   if (verbose) spdlog::set_level(spdlog::level::info);
 
   try {
+    if (threads > 0) omp_set_num_threads(threads);
     if (*gen) return run_generate(case_path, out_dir);
+    if (*solve) return run_solve(case_path, out_dir);
     if (*check) return run_check(case_path);
   } catch (const InputError& e) {
     std::fprintf(stderr, "mfp: %s\n", e.what());

@@ -33,3 +33,7 @@ mfp_test(e2e_test
   e2e/cases_test.cpp
   e2e/cli_test.cpp)
 add_dependencies(e2e_test mfp)
+
+mfp_test(solver_test
+  unit/solver/shape_functions_test.cpp)
+target_link_libraries(solver_test PRIVATE mfp_solver)

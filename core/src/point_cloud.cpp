@@ -22,6 +22,7 @@ void PointCloud::reserve(std::size_t n) {
   xyz.reserve(n);
   kind.reserve(n);
   curve.reserve(n);
+  curve_prev.reserve(n);
   normal.reserve(n);
   metric.reserve(n);
 }
@@ -32,6 +33,7 @@ int PointCloud::add(const Vec2& p, const Vec3& x, NodeKind k, int curve_index, c
   xyz.push_back(x);
   kind.push_back(k);
   curve.push_back(curve_index);
+  curve_prev.push_back(curve_index);
   normal.push_back(n);
   metric.push_back(m);
   return static_cast<int>(uv.size() - 1);

@@ -40,7 +40,6 @@ SegmentIndex::SegmentIndex(std::vector<BoundarySegment> segments) : segments_(st
   std::vector<int> fill(cell_start_.begin(), cell_start_.end() - 1);
   for (int i = 0; i < static_cast<int>(segments_.size()); ++i)
     for_cells(segments_[i], [&](int k) { items_[fill[k]++] = i; });
-  stamp_.assign(segments_.size(), 0);
 }
 
 int SegmentIndex::column(double x) const {
@@ -55,21 +54,16 @@ int SegmentIndex::row(double y) const {
 
 template <class Visit>
 void SegmentIndex::visit_box(const Box2& box, Visit&& visit) const {
+  // A segment stored in several cells is visited once per cell: harmless for the questions
+  // asked here (any crossing, smallest distance).
   if (segments_.empty() || !box.overlaps(bounds_)) return;
-  if (++current_stamp_ == 0) {
-    std::fill(stamp_.begin(), stamp_.end(), 0u);
-    current_stamp_ = 1;
-  }
   const int c0 = column(box.lo.x()), c1 = column(box.hi.x());
   const int r0 = row(box.lo.y()), r1 = row(box.hi.y());
   for (int r = r0; r <= r1; ++r) {
     for (int c = c0; c <= c1; ++c) {
       const int k = r * nx_ + c;
       for (int j = cell_start_[k]; j < cell_start_[k + 1]; ++j) {
-        const int i = items_[j];
-        if (stamp_[i] == current_stamp_) continue;
-        stamp_[i] = current_stamp_;
-        if (!visit(i)) return;
+        if (!visit(items_[j])) return;
       }
     }
   }
@@ -116,20 +110,15 @@ double SegmentIndex::metric_distance(const Vec2& p, const Metric2& m, double rad
 bool SegmentIndex::contains(const Vec2& p) const {
   if (segments_.empty()) return false;
   if (!(p.y() > bounds_.lo.y() && p.y() < bounds_.hi.y() && p.x() > bounds_.lo.x())) return false;
-  if (++current_stamp_ == 0) {
-    std::fill(stamp_.begin(), stamp_.end(), 0u);
-    current_stamp_ = 1;
-  }
   const int r = row(p.y());
   const int c_last = column(p.x());
   int crossings = 0;
   for (int c = 0; c <= c_last; ++c) {
     const int k = r * nx_ + c;
     for (int j = cell_start_[k]; j < cell_start_[k + 1]; ++j) {
-      const int i = items_[j];
-      if (stamp_[i] == current_stamp_) continue;
-      stamp_[i] = current_stamp_;
-      const BoundarySegment& s = segments_[i];
+      const BoundarySegment& s = segments_[items_[j]];
+      // A segment is counted in the first cell of this row that holds it.
+      if (c != std::max(0, column(std::min(s.p0.x(), s.p1.x())))) continue;
       const bool up = s.p0.y() <= p.y() && p.y() < s.p1.y();
       const bool down = s.p1.y() <= p.y() && p.y() < s.p0.y();
       if (!up && !down) {

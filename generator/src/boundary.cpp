@@ -229,8 +229,13 @@ BoundaryNodes discretize_boundary(const Domain& domain, const core::MetricField&
     for (std::size_t i = 0; i < m; ++i) {
       const int a = ids[i], b = ids[(i + 1) % m];
       out.segments.push_back({a, b, cloud.uv[a], cloud.uv[b]});
+      cloud.segments.push_back({a, b});
       if (cloud.kind[a] == NodeKind::Control && !has_normal[a]) {
-        const Vec2& prev = cloud.uv[ids[(i + m - 1) % m]];
+        const int p = ids[(i + m - 1) % m];
+        // The segment p -> a belongs to p's curve (a boundary node's own curve, or, for a
+        // control point, the curve that starts there).
+        cloud.curve_prev[a] = cloud.curve[p];
+        const Vec2& prev = cloud.uv[p];
         const Vec2& next = cloud.uv[b];
         Vec2 n = right_normal(cloud.uv[a] - prev) + right_normal(next - cloud.uv[a]);
         if (n.norm() < 1e-6) n = cloud.uv[a] - 0.5 * (prev + next);

@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <map>
 #include <numbers>
 #include <set>
 #include <sstream>
@@ -49,12 +50,14 @@ class CaseReader {
   CaseReader(const std::string& path, Case& c) : yaml_(path), case_(c) {}
 
   void read(const YAML::Node& root) {
-    yaml_.expect_map(root, "", {"name", "geometry", "metric", "generator", "output"});
+    yaml_.expect_map(root, "", {"name", "geometry", "metric", "generator", "problem", "solver", "output"});
     note(root, "");
     case_.name = root["name"] ? yaml_.string(root["name"], "name") : std::filesystem::path(case_.file).stem().string();
     read_geometry(yaml_.require(root, "", "geometry"));
     read_metric(yaml_.require(root, "", "metric"));
     if (root["generator"]) read_generator(root["generator"]);
+    if (root["problem"]) read_problem(root["problem"]);
+    if (root["solver"]) read_solver(root["solver"]);
     case_.output_dir = "out/" + case_.name;
     if (root["output"]) {
       const YAML::Node out = root["output"];
@@ -280,6 +283,122 @@ class CaseReader {
     real("measure_r", 0.0, 10.0, true, o.measure_r);
     real("smoothing_r", 0.0, 10.0, true, o.smoothing_r);
     real("insertion_stop_fraction", 0.0, 0.5, true, o.insertion_stop_fraction);
+  }
+
+  std::shared_ptr<Expression> shared_expression(const YAML::Node& n, const std::string& key) {
+    return std::make_shared<Expression>(expression(n, key));
+  }
+
+  void read_problem(const YAML::Node& p) {
+    yaml_.expect_map(p, "problem", {"pde", "diffusion", "velocity", "reaction", "source", "exact", "boundary"});
+    note(p, "problem");
+    ProblemSpec spec;
+    spec.where = yaml_.ref(p, "problem");
+    spec.diffusion_where = p["diffusion"] ? yaml_.ref(p["diffusion"], "problem.diffusion") : spec.where.child("diffusion");
+    if (p["pde"]) {
+      const std::string pde = yaml_.string(p["pde"], "problem.pde");
+      if (pde == "poisson") spec.pde = ProblemSpec::Pde::Poisson;
+      else if (pde == "convection_diffusion") spec.pde = ProblemSpec::Pde::ConvectionDiffusion;
+      else yaml_.fail(p["pde"], "problem.pde", "unknown pde '" + pde + "'; one of poisson, convection_diffusion");
+    }
+    if (p["diffusion"]) {
+      spec.diffusion = shared_expression(p["diffusion"], "problem.diffusion");
+      if (spec.diffusion->is_constant() && !((*spec.diffusion)(0, 0) > 0.0))
+        yaml_.fail(p["diffusion"], "problem.diffusion", "diffusion k must be > 0");
+    }
+    if (p["velocity"]) {
+      if (spec.pde != ProblemSpec::Pde::ConvectionDiffusion)
+        yaml_.fail(p["velocity"], "problem.velocity", "a velocity needs pde: convection_diffusion");
+      const YAML::Node v = p["velocity"];
+      if (!v.IsSequence() || v.size() != 2) yaml_.fail(v, "problem.velocity", "expected [a_x, a_y]");
+      spec.velocity_x = shared_expression(v[0], "problem.velocity[0]");
+      spec.velocity_y = shared_expression(v[1], "problem.velocity[1]");
+    } else if (spec.pde == ProblemSpec::Pde::ConvectionDiffusion) {
+      yaml_.fail(p, "problem.velocity", "pde: convection_diffusion needs a velocity [a_x, a_y]");
+    }
+    if (p["reaction"]) spec.reaction = shared_expression(p["reaction"], "problem.reaction");
+    if (p["source"]) spec.source = shared_expression(p["source"], "problem.source");
+    if (p["exact"]) spec.exact = shared_expression(p["exact"], "problem.exact");
+
+    const YAML::Node b = yaml_.require(p, "problem", "boundary");
+    yaml_.expect_sequence(b, "problem.boundary");
+    std::map<int, std::string> given;
+    for (std::size_t i = 0; i < b.size(); ++i) {
+      const std::string key = YamlReader::index("problem.boundary", i);
+      const YAML::Node e = b[i];
+      yaml_.expect_map(e, key, {"curves", "type", "value", "alpha"});
+      ProblemSpec::Boundary bc;
+      bc.where = yaml_.ref(e, key);
+      const std::string type = yaml_.string(yaml_.require(e, key, "type"), key + ".type");
+      if (type == "dirichlet") bc.type = solver::BcType::Dirichlet;
+      else if (type == "neumann") bc.type = solver::BcType::Neumann;
+      else if (type == "robin") bc.type = solver::BcType::Robin;
+      else yaml_.fail(e["type"], key + ".type", "unknown condition '" + type + "'; one of dirichlet, neumann, robin");
+      const YAML::Node curves = yaml_.require(e, key, "curves");
+      yaml_.expect_sequence(curves, key + ".curves");
+      for (std::size_t j = 0; j < curves.size(); ++j) {
+        const std::string ckey = YamlReader::index(key + ".curves", j);
+        const std::string id = yaml_.string(curves[j], ckey);
+        const int ci = case_.geometry.find_curve(id);
+        if (ci < 0) yaml_.fail(curves[j], ckey, "no curve has the id '" + id + "'");
+        if (given.count(ci)) yaml_.fail(curves[j], ckey, "curve '" + id + "' already has a condition (" + given[ci] + ")");
+        given[ci] = key;
+        bc.curves.push_back(ci);
+      }
+      const YAML::Node value = yaml_.require(e, key, "value");
+      if (value.IsScalar() && value.Scalar() == "exact") {
+        if (!spec.exact) yaml_.fail(value, key + ".value", "value: exact needs problem.exact");
+      } else {
+        bc.value = shared_expression(value, key + ".value");
+      }
+      if (bc.type == solver::BcType::Robin) bc.alpha = shared_expression(yaml_.require(e, key, "alpha"), key + ".alpha");
+      else if (e["alpha"]) yaml_.fail(e["alpha"], key + ".alpha", "alpha is for robin conditions only");
+      spec.boundary.push_back(std::move(bc));
+    }
+    // Every curve of the boundary needs a condition.
+    std::vector<int> used;
+    for (const auto& loop : case_.geometry.loops)
+      for (const auto& u : loop) used.push_back(u.curve);
+    for (const auto& u : case_.geometry.cracks) used.push_back(u.curve);
+    for (int ci : used)
+      if (!given.count(ci))
+        yaml_.fail(b, "problem.boundary", "boundary curve '" + case_.geometry.curves[ci].id + "' has no condition");
+    case_.problem = std::move(spec);
+  }
+
+  void read_solver(const YAML::Node& g) {
+    yaml_.expect_map(g, "solver", {"stencil_size", "basis", "linear_solver", "stabilization", "max_condition",
+                                   "tolerance", "max_iterations", "direct_limit"});
+    note(g, "solver");
+    solver::SolverOptions& o = case_.solver;
+    auto choice = [&](const char* k, std::initializer_list<const char*> names) -> int {
+      const std::string key = std::string("solver.") + k;
+      const std::string v = yaml_.string(g[k], key);
+      int idx = 0;
+      for (const char* name : names) {
+        if (v == name) return idx;
+        ++idx;
+      }
+      std::string all;
+      for (const char* name : names) all += std::string(all.empty() ? "" : ", ") + name;
+      yaml_.fail(g[k], key, "unknown " + std::string(k) + " '" + v + "'; one of " + all);
+    };
+    if (g["basis"]) o.basis = choice("basis", {"quadratic", "cubic"}) == 0 ? solver::Basis::Quadratic : solver::Basis::Cubic;
+    if (g["linear_solver"])
+      o.linear_solver = static_cast<solver::LinearSolverKind>(choice("linear_solver", {"auto", "direct", "iterative"}));
+    if (g["stabilization"])
+      o.stabilization = choice("stabilization", {"fic", "none"}) == 0 ? solver::Stabilization::Fic : solver::Stabilization::None;
+    if (g["stencil_size"]) o.stencil_size = static_cast<int>(yaml_.integer(g["stencil_size"], "solver.stencil_size"));
+    if (g["max_iterations"]) o.max_iterations = static_cast<int>(yaml_.integer(g["max_iterations"], "solver.max_iterations"));
+    if (g["direct_limit"]) o.direct_limit = static_cast<std::size_t>(std::max(0LL, yaml_.integer(g["direct_limit"], "solver.direct_limit")));
+    if (g["max_condition"]) o.max_condition = yaml_.number(g["max_condition"], "solver.max_condition");
+    if (g["tolerance"]) o.tolerance = yaml_.number(g["tolerance"], "solver.tolerance");
+    const std::string why = o.validate();
+    if (!why.empty()) {
+      const std::string field = why.substr(0, why.find(' '));
+      const YAML::Node at = g[field] ? g[field] : g;
+      yaml_.fail(at, "solver." + field, why);
+    }
   }
 
   YamlReader yaml_;

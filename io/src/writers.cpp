@@ -53,8 +53,10 @@ std::string format_double(double v) {
   return std::string(buf, r.ptr);
 }
 
-std::string cloud_csv(const core::PointCloud& c, const generator::NodeQuality& q) {
-  std::string out = "id,kind,x,y,z,pu,pv,m11,m12,m22,curve,nx,ny,alpha,nc\n";
+std::string cloud_csv(const core::PointCloud& c, const generator::NodeQuality& q, const NodeColumns& extra) {
+  std::string out = "id,kind,x,y,z,pu,pv,m11,m12,m22,curve,nx,ny,alpha,nc";
+  for (const auto& [name, values] : extra) out += "," + name;
+  out += '\n';
   out.reserve(c.size() * 160);
   for (std::size_t i = 0; i < c.size(); ++i) {
     const auto& m = c.metric[i];
@@ -75,12 +77,16 @@ std::string cloud_csv(const core::PointCloud& c, const generator::NodeQuality& q
     out += format_double(q.alpha[i]);
     out += ',';
     out += std::to_string(q.nc[i]);
+    for (const auto& [name, values] : extra) {
+      out += ',';
+      out += format_double((*values)[i]);
+    }
     out += '\n';
   }
   return out;
 }
 
-std::string cloud_vtu(const core::PointCloud& c, const generator::NodeQuality& q) {
+std::string cloud_vtu(const core::PointCloud& c, const generator::NodeQuality& q, const NodeColumns& extra) {
   std::ostringstream out;
   const std::size_t n = c.size();
   out << "<?xml version=\"1.0\"?>\n"
@@ -105,7 +111,13 @@ std::string cloud_vtu(const core::PointCloud& c, const generator::NodeQuality& q
   for (std::size_t i = 0; i < n; ++i) out << format_double(q.alpha[i]) << '\n';
   out << "</DataArray>\n<DataArray type=\"Int32\" Name=\"NC\" format=\"ascii\">\n";
   for (std::size_t i = 0; i < n; ++i) out << q.nc[i] << '\n';
-  out << "</DataArray>\n</PointData>\n</Piece>\n</UnstructuredGrid>\n</VTKFile>\n";
+  out << "</DataArray>\n";
+  for (const auto& [name, values] : extra) {
+    out << "<DataArray type=\"Float64\" Name=\"" << name << "\" format=\"ascii\">\n";
+    for (std::size_t i = 0; i < n; ++i) out << format_double((*values)[i]) << '\n';
+    out << "</DataArray>\n";
+  }
+  out << "</PointData>\n</Piece>\n</UnstructuredGrid>\n</VTKFile>\n";
   return out.str();
 }
 
@@ -199,6 +211,25 @@ nlohmann::json generator_summary_json(const generator::GeneratedCloud& r, const 
     passes.push_back(pj);
   }
   j["passes"] = passes;
+  return j;
+}
+
+nlohmann::json solve_summary_json(const solver::SolveSummary& s, const solver::ErrorNorms* errors) {
+  nlohmann::json j;
+  j["nodes"] = s.nodes;
+  j["threads"] = s.threads;
+  j["stencils"] = {{"min", s.stencil_min},       {"max", s.stencil_max},           {"mean", s.stencil_mean},
+                   {"enlarged", s.stencils_enlarged}, {"failed", s.stencils_failed}, {"max_condition", s.max_condition}};
+  j["stabilization"] = {{"nodes", s.stabilized_nodes}, {"max_peclet", s.max_peclet}};
+  j["linear_solver"] = {{"name", s.linear_solver}, {"nonzeros", s.nonzeros}, {"iterations", s.iterations},
+                        {"residual", s.residual},  {"converged", s.converged}, {"message", s.message}};
+  nlohmann::json times = nlohmann::json::object();
+  for (const auto& [name, sec] : s.times.phases) times[name] = sec;
+  j["seconds"] = times;
+  if (errors) {
+    j["errors"] = {{"max_abs", errors->max_abs}, {"rms_abs", errors->rms_abs}, {"max_rel", errors->max_rel},
+                   {"rms_rel", errors->rms_rel}};
+  }
   return j;
 }
 

@@ -5,6 +5,7 @@
 #include "mfp/core/metric.hpp"
 #include "mfp/core/types.hpp"
 
+#include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -20,9 +21,12 @@ struct PointCloud {
   std::vector<Vec3> xyz;         // position on the support surface (x, y, z)
   std::vector<NodeKind> kind;
   std::vector<int> curve;        // boundary curve index (into curve_names), -1 for interior
+  std::vector<int> curve_prev;   // at a joint of two curves, the curve before the node (else == curve)
   std::vector<Vec2> normal;      // outward unit normal in parametric space, zero for interior
   std::vector<Metric2> metric;   // metric at the node, in parametric space
   std::vector<std::string> curve_names;
+  // The discretised boundary: segments between node ids, domain on the left.
+  std::vector<std::array<int, 2>> segments;
 
   std::size_t size() const { return uv.size(); }
   std::size_t count(NodeKind k) const;

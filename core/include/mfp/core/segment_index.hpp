@@ -3,7 +3,7 @@
 //  - does a segment [p, q] cross the boundary?
 //  - what is the metric distance from a point to the nearest boundary segment?
 //  - is a point strictly inside the domain (ray casting)?
-// Queries use a per-index visit stamp, so one index must not be queried from two threads.
+// Every query is const and thread-safe.
 #pragma once
 
 #include "mfp/core/metric.hpp"
@@ -59,8 +59,6 @@ class SegmentIndex {
   int ny_ = 0;
   std::vector<int> cell_start_;  // CSR: segments of cell k are items_[cell_start_[k] .. cell_start_[k+1])
   std::vector<int> items_;
-  mutable std::vector<std::uint32_t> stamp_;
-  mutable std::uint32_t current_stamp_ = 0;
 };
 
 }  // namespace mfp::core

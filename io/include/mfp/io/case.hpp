@@ -5,12 +5,17 @@
 
 #include "mfp/core/error.hpp"
 #include "mfp/core/metric_field.hpp"
+#include "mfp/core/point_cloud.hpp"
 #include "mfp/generator/generator.hpp"
 #include "mfp/generator/geometry/geometry.hpp"
+#include "mfp/io/expression.hpp"
+#include "mfp/solver/problem.hpp"
 
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
+#include <vector>
 
 namespace mfp::io {
 
@@ -21,12 +26,31 @@ struct MetricSpec {
   core::SourceRef where;
 };
 
+// The case file's `problem:` section.
+struct ProblemSpec {
+  enum class Pde { Poisson, ConvectionDiffusion };
+  Pde pde = Pde::Poisson;
+  std::shared_ptr<Expression> diffusion, velocity_x, velocity_y, reaction, source, exact;
+  struct Boundary {
+    std::vector<int> curves;
+    solver::BcType type = solver::BcType::Dirichlet;
+    std::shared_ptr<Expression> value;  // empty when the value is `exact`
+    std::shared_ptr<Expression> alpha;  // Robin
+    core::SourceRef where;
+  };
+  std::vector<Boundary> boundary;
+  core::SourceRef where;
+  core::SourceRef diffusion_where;
+};
+
 struct Case {
   std::string file;  // as given on the command line
   std::string name;
   generator::Geometry geometry;
   MetricSpec metric;
   generator::GeneratorOptions generator;
+  std::optional<ProblemSpec> problem;
+  solver::SolverOptions solver;
   std::string output_dir;
   // Where each key that was read stands in the file.
   std::map<std::string, core::SourceRef> keys;
@@ -38,5 +62,12 @@ struct Case {
 };
 
 Case read_case(const std::string& path);
+
+// The solver's Problem for this case (requires `problem:`). Boundary values `exact` become
+// u (Dirichlet), k du/dn (Neumann) and k du/dn + alpha u (Robin) of the exact solution, with
+// du/dn by fourth-order central differences of the expression (step 1e-3 x model size).
+solver::Problem make_problem(const Case& c, double model_size);
+// The exact solution at every node of the cloud (requires problem.exact).
+std::vector<double> exact_at(const Case& c, const core::PointCloud& cloud);
 
 }  // namespace mfp::io

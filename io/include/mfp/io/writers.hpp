@@ -6,6 +6,7 @@
 #include "mfp/core/point_cloud.hpp"
 #include "mfp/core/segment_index.hpp"
 #include "mfp/generator/generator.hpp"
+#include "mfp/solver/solver.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -37,14 +38,22 @@ class OutputSet {
 // Shortest decimal text that reads back to the same double (std::to_chars).
 std::string format_double(double v);
 
-// cloud.csv: id,kind,x,y,z,pu,pv,m11,m12,m22,curve,nx,ny,alpha,nc
-std::string cloud_csv(const core::PointCloud& cloud, const generator::NodeQuality& quality);
-// cloud.vtu: VTK XML unstructured grid of vertex cells with point data kind, metric, alpha, NC.
-std::string cloud_vtu(const core::PointCloud& cloud, const generator::NodeQuality& quality);
+// Extra per-node columns (name, values), appended after the standard ones.
+using NodeColumns = std::vector<std::pair<std::string, const std::vector<double>*>>;
+
+// cloud.csv: id,kind,x,y,z,pu,pv,m11,m12,m22,curve,nx,ny,alpha,nc then the extra columns.
+std::string cloud_csv(const core::PointCloud& cloud, const generator::NodeQuality& quality,
+                      const NodeColumns& extra = {});
+// VTK XML unstructured grid of vertex cells with point data kind, metric, alpha, NC and the
+// extra columns.
+std::string cloud_vtu(const core::PointCloud& cloud, const generator::NodeQuality& quality,
+                      const NodeColumns& extra = {});
 // cloud.svg: the boundary segments and the nodes, coloured by alpha.
 std::string cloud_svg(const core::PointCloud& cloud, const generator::NodeQuality& quality,
                       const std::vector<core::BoundarySegment>& boundary, const std::string& title);
 // summary.json of a generator run.
 nlohmann::json generator_summary_json(const generator::GeneratedCloud& result, const std::string& case_name);
+// The solve part of summary.json; errors only when an exact solution is known.
+nlohmann::json solve_summary_json(const solver::SolveSummary& s, const solver::ErrorNorms* errors);
 
 }  // namespace mfp::io

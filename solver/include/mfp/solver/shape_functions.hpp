@@ -1,0 +1,36 @@
+// Fixed weighted least-squares shape functions of the finite point method (E. Onate,
+// S. Idelsohn, O. C. Zienkiewicz, R. L. Taylor, "A finite point method in computational
+// mechanics. Applications to convective transport and fluid flow", IJNME 39, 1996).
+//
+// Around a node x0 with metric M, the stencil nodes are mapped to xi = M^(1/2) (x - x0), so
+// that a stretched cloud is isotropic in xi. A polynomial basis p(xi) (quadratic, m = 6, or
+// cubic, m = 10) is fitted to nodal values in the weighted least-squares sense with the
+// normalised Gaussian weight of Onate et al.:
+//   w(d) = (exp(-(d/c)^2) - exp(-(dm/c)^2)) / (1 - exp(-(dm/c)^2)),  dm = 1.5 max |xi_j|, c = dm / 2.
+// The fit is solved through the singular value decomposition of W^(1/2) P (never the
+// normal equations), which also gives the condition number. The result is, for each of
+// u, u_x, u_y, u_xx, u_xy, u_yy at x0, one weight per stencil node: D u(x0) ~ sum_j w_j u_j.
+#pragma once
+
+#include "mfp/core/metric.hpp"
+#include "mfp/core/types.hpp"
+
+#include <Eigen/Core>
+
+#include <vector>
+
+namespace mfp::solver {
+
+enum Derivative { kValue = 0, kDx = 1, kDy = 2, kDxx = 3, kDxy = 4, kDyy = 5, kDerivatives = 6 };
+
+struct ShapeWeights {
+  // weights(d, j): weight of stencil node j in derivative d at the centre.
+  Eigen::Matrix<double, kDerivatives, Eigen::Dynamic> weights;
+  double condition = 0.0;  // sigma_max / sigma_min of the scaled, weighted basis matrix
+  bool full_rank = false;
+};
+
+// points[0] is the centre. basis_size is 6 (quadratic) or 10 (cubic).
+ShapeWeights wls_weights(const std::vector<core::Vec2>& points, const core::Metric2& metric, int basis_size);
+
+}  // namespace mfp::solver

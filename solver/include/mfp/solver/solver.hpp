@@ -1,0 +1,58 @@
+// solve(): the finite point method on a point cloud. Point collocation of the PDE at
+// interior nodes and of the boundary conditions at boundary nodes, with derivatives from
+// fixed weighted least-squares shape functions (shape_functions.hpp) on metric stencils
+// (stencil.hpp); assembly in parallel over nodes (OpenMP) into an Eigen sparse matrix; a
+// direct (UMFPACK) or preconditioned Krylov (BiCGSTAB + ILUT) solve.
+#pragma once
+
+#include "mfp/core/point_cloud.hpp"
+#include "mfp/core/timer.hpp"
+#include "mfp/solver/problem.hpp"
+
+#include <string>
+#include <vector>
+
+namespace mfp::solver {
+
+struct ErrorNorms {
+  double max_abs = 0.0, rms_abs = 0.0;  // max and root-mean-square nodal |uh - u|
+  double max_rel = 0.0, rms_rel = 0.0;  // divided by max |u| and rms |u|
+};
+
+ErrorNorms error_norms(const std::vector<double>& uh, const std::vector<double>& exact);
+
+struct SolveSummary {
+  std::size_t nodes = 0;
+  // Stencils.
+  int stencil_min = 0, stencil_max = 0;
+  double stencil_mean = 0.0;
+  std::size_t stencils_enlarged = 0;  // ill-conditioned at first, enlarged
+  std::size_t stencils_failed = 0;    // still rank deficient after enlargement
+  double max_condition = 0.0;
+  std::size_t stabilized_nodes = 0;   // nodes where the FIC term is active (Peclet > 0.01)
+  double max_peclet = 0.0;
+  // Linear solve.
+  std::string linear_solver;
+  std::size_t nonzeros = 0;
+  int iterations = 0;
+  double residual = 0.0;  // ||A u - b|| / ||b||
+  bool converged = false;
+  std::string message;    // why the solve failed, when it did
+  core::PhaseTimes times;  // stencils, shape_functions, assembly, solve
+  int threads = 1;
+
+  std::string brief_report() const;
+};
+
+struct Solution {
+  std::vector<double> u;
+  SolveSummary summary;
+};
+
+// Throws core::InputError for bad problem data (k <= 0 at a node, a boundary curve with no
+// condition, a Neumann-only problem without reaction); numerical trouble (rank-deficient
+// stencils, a singular or non-converging system) is reported in the summary
+// (converged = false, message), never silent.
+Solution solve(const core::PointCloud& cloud, const Problem& problem, const SolverOptions& options);
+
+}  // namespace mfp::solver

@@ -1,0 +1,33 @@
+// Stencils (the FPM "clouds"): for every node, the node itself and its nearest neighbours in
+// the node's own metric, so that a stretched cloud gets a stretched stencil. Only nodes that
+// the centre sees (the segment crosses no boundary segment) are taken, so a stencil never
+// reaches across a crack or a hole. Balance rule: the nearest candidate of every quadrant
+// (in the metric-normalised frame) that has one among the 3n nearest is taken first, then
+// the rest by distance; at the boundary the quadrants outside the domain are empty and the
+// stencil is one-sided.
+#pragma once
+
+#include "mfp/core/point_cloud.hpp"
+
+#include <vector>
+
+namespace mfp::solver {
+
+class StencilBuilder {
+ public:
+  explicit StencilBuilder(const core::PointCloud& cloud);
+  ~StencilBuilder();
+  StencilBuilder(const StencilBuilder&) = delete;
+  StencilBuilder& operator=(const StencilBuilder&) = delete;
+
+  // The stencil of node i with n nodes (fewer when fewer are reachable), centre first,
+  // deterministic (ties by node id). Thread-safe.
+  std::vector<int> build(int i, int n) const;
+
+ private:
+  struct Impl;
+  const core::PointCloud& cloud_;
+  Impl* impl_;
+};
+
+}  // namespace mfp::solver

@@ -1,0 +1,323 @@
+#include "mfp/solver/solver.hpp"
+
+#include "mfp/core/error.hpp"
+#include "mfp/solver/shape_functions.hpp"
+#include "mfp/solver/stencil.hpp"
+
+#include <Eigen/IterativeLinearSolvers>
+#include <Eigen/Sparse>
+#include <Eigen/UmfPackSupport>
+
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
+namespace mfp::solver {
+
+using core::InputError;
+using core::NodeKind;
+using core::Stopwatch;
+
+const char* to_string(BcType t) {
+  switch (t) {
+    case BcType::Dirichlet: return "dirichlet";
+    case BcType::Neumann: return "neumann";
+    case BcType::Robin: return "robin";
+  }
+  return "?";
+}
+
+std::string SolverOptions::validate() const {
+  std::ostringstream out;
+  if (stencil_size < basis_size() + 2 || stencil_size > 60)
+    out << "stencil_size = " << stencil_size << " must be in [" << basis_size() + 2 << ", 60] for this basis";
+  else if (!(max_condition > 1.0)) out << "max_condition = " << max_condition << " must be > 1";
+  else if (!(tolerance > 0.0 && tolerance < 1.0)) out << "tolerance = " << tolerance << " must be in (0, 1)";
+  else if (max_iterations < 1) out << "max_iterations = " << max_iterations << " must be >= 1";
+  else if (!(ilut_drop >= 0.0)) out << "ilut_drop = " << ilut_drop << " must be >= 0";
+  else if (ilut_fill < 1) out << "ilut_fill = " << ilut_fill << " must be >= 1";
+  return out.str();
+}
+
+ErrorNorms error_norms(const std::vector<double>& uh, const std::vector<double>& exact) {
+  ErrorNorms e;
+  double sum2 = 0.0, ref2 = 0.0, ref_max = 0.0;
+  for (std::size_t i = 0; i < uh.size(); ++i) {
+    const double d = std::abs(uh[i] - exact[i]);
+    e.max_abs = std::max(e.max_abs, d);
+    sum2 += d * d;
+    ref2 += exact[i] * exact[i];
+    ref_max = std::max(ref_max, std::abs(exact[i]));
+  }
+  const double n = static_cast<double>(std::max<std::size_t>(1, uh.size()));
+  e.rms_abs = std::sqrt(sum2 / n);
+  e.max_rel = ref_max > 0.0 ? e.max_abs / ref_max : e.max_abs;
+  e.rms_rel = ref2 > 0.0 ? std::sqrt(sum2 / ref2) : e.rms_abs;
+  return e;
+}
+
+std::string SolveSummary::brief_report() const {
+  char buf[320];
+  std::snprintf(buf, sizeof buf, "solve: %zu nodes, stencils %d-%d (mean %.1f, %zu enlarged), %s %s, residual %.1e%s in %.2f s",
+                nodes, stencil_min, stencil_max, stencil_mean, stencils_enlarged, linear_solver.c_str(),
+                converged ? "converged" : "FAILED", residual,
+                iterations > 0 ? (", " + std::to_string(iterations) + " iterations").c_str() : "", times.total());
+  return buf;
+}
+
+namespace {
+
+std::string at(const core::PointCloud& c, std::size_t i) {
+  std::ostringstream out;
+  out.precision(10);
+  out << " at node " << i << " (x, y) = (" << c.uv[i].x() << ", " << c.uv[i].y() << ")";
+  return out.str();
+}
+
+double sample(const ScalarFunction& f, const Vec2& p) { return f ? f(p) : 0.0; }
+
+// xi(Pe) = coth(Pe) - 1/Pe, the optimal upwind function.
+double upwind_function(double pe) {
+  if (pe < 1e-3) return pe / 3.0;
+  if (pe > 30.0) return 1.0 - 1.0 / pe;
+  return 1.0 / std::tanh(pe) - 1.0 / pe;
+}
+
+struct NodeData {
+  std::vector<double> k, ax, ay, c, f, g, alpha;
+  std::vector<signed char> bc;  // -1 interior, else BcType
+};
+
+NodeData sample_problem(const core::PointCloud& cloud, const Problem& problem) {
+  const std::size_t n = cloud.size();
+  NodeData d;
+  for (auto* v : {&d.k, &d.ax, &d.ay, &d.c, &d.f, &d.g, &d.alpha}) v->assign(n, 0.0);
+  d.bc.assign(n, -1);
+  bool any_fixing = false;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec2& p = cloud.uv[i];
+    d.k[i] = problem.diffusion ? problem.diffusion(p) : 1.0;
+    if (!(d.k[i] > 0.0)) {
+      std::ostringstream msg;
+      msg << "diffusion k = " << d.k[i] << " must be > 0" << at(cloud, i);
+      throw InputError(problem.diffusion_where, msg.str());
+    }
+    d.ax[i] = sample(problem.velocity_x, p);
+    d.ay[i] = sample(problem.velocity_y, p);
+    d.c[i] = sample(problem.reaction, p);
+    d.f[i] = sample(problem.source, p);
+    if (d.c[i] != 0.0) any_fixing = true;
+    if (cloud.kind[i] == NodeKind::Interior) continue;
+    // At a joint of two curves the stronger condition wins: Dirichlet, then Robin, then Neumann.
+    const CurveCondition* chosen = nullptr;
+    for (int curve : {cloud.curve[i], cloud.curve_prev[i]}) {
+      if (curve < 0) continue;
+      const CurveCondition* cond = curve < static_cast<int>(problem.conditions.size()) && problem.conditions[curve]
+                                       ? &*problem.conditions[curve]
+                                       : nullptr;
+      if (cond == nullptr)
+        throw InputError(problem.where.child("boundary"),
+                         "boundary curve '" + cloud.curve_names[curve] + "' has no condition");
+      auto rank = [](BcType t) { return t == BcType::Dirichlet ? 0 : (t == BcType::Robin ? 1 : 2); };
+      if (!chosen || rank(cond->type) < rank(chosen->type)) chosen = cond;
+    }
+    MFP_CHECK(chosen != nullptr, "a boundary node without a curve");
+    d.bc[i] = static_cast<signed char>(chosen->type);
+    d.g[i] = chosen->value(p, cloud.normal[i]);
+    if (chosen->type == BcType::Robin) d.alpha[i] = chosen->alpha(p);
+    if (chosen->type != BcType::Neumann) any_fixing = true;
+  }
+  if (!any_fixing)
+    throw InputError(problem.where.child("boundary"),
+                     "only Neumann conditions and no reaction: the solution is defined up to a constant; "
+                     "give a Dirichlet or Robin condition on some curve");
+  return d;
+}
+
+}  // namespace
+
+Solution solve(const core::PointCloud& cloud, const Problem& problem, const SolverOptions& options) {
+  const std::string invalid = options.validate();
+  MFP_CHECK(invalid.empty(), "SolverOptions: " + invalid);
+  const int n_nodes = static_cast<int>(cloud.size());
+  Solution out;
+  SolveSummary& s = out.summary;
+  s.nodes = cloud.size();
+#ifdef _OPENMP
+  s.threads = omp_get_max_threads();
+#endif
+  Stopwatch clock;
+  const NodeData d = sample_problem(cloud, problem);
+  s.times.add("coefficients", clock.seconds());
+
+  // Stencils and shape functions.
+  clock.restart();
+  const StencilBuilder builder(cloud);
+  std::vector<std::vector<int>> stencils(n_nodes);
+#pragma omp parallel for schedule(dynamic, 256)
+  for (int i = 0; i < n_nodes; ++i) stencils[i] = builder.build(i, options.stencil_size);
+  s.times.add("stencils", clock.seconds());
+
+  clock.restart();
+  const int m = options.basis_size();
+  std::vector<ShapeWeights> weights(n_nodes);
+  std::vector<char> enlarged(n_nodes, 0);
+#pragma omp parallel for schedule(dynamic, 256)
+  for (int i = 0; i < n_nodes; ++i) {
+    int size = options.stencil_size;
+    for (int attempt = 0; attempt < 4; ++attempt) {
+      if (attempt > 0) {
+        size = (3 * size + 1) / 2;
+        stencils[i] = builder.build(i, size);
+        enlarged[i] = 1;
+      }
+      std::vector<Vec2> pts;
+      pts.reserve(stencils[i].size());
+      for (int j : stencils[i]) pts.push_back(cloud.uv[j]);
+      weights[i] = wls_weights(pts, cloud.metric[i], m);
+      if (weights[i].full_rank && weights[i].condition <= options.max_condition) break;
+    }
+  }
+  s.times.add("shape_functions", clock.seconds());
+  s.stencil_min = n_nodes > 0 ? 1 << 30 : 0;
+  double size_sum = 0.0;
+  for (int i = 0; i < n_nodes; ++i) {
+    const int size = static_cast<int>(stencils[i].size());
+    s.stencil_min = std::min(s.stencil_min, size);
+    s.stencil_max = std::max(s.stencil_max, size);
+    size_sum += size;
+    s.stencils_enlarged += enlarged[i];
+    if (!weights[i].full_rank) ++s.stencils_failed;
+    else s.max_condition = std::max(s.max_condition, weights[i].condition);
+  }
+  s.stencil_mean = n_nodes > 0 ? size_sum / n_nodes : 0.0;
+  if (s.stencils_failed > 0) {
+    s.message = std::to_string(s.stencils_failed) + " stencils are rank deficient even after enlargement";
+    out.u.assign(cloud.size(), 0.0);
+    return out;
+  }
+
+  // Assembly: one row per node, rows equilibrated (scaled to a largest entry of 1).
+  clock.restart();
+  std::vector<std::vector<std::pair<int, double>>> rows(n_nodes);
+  Eigen::VectorXd rhs(n_nodes);
+  std::vector<char> stabilized(n_nodes, 0);
+  std::vector<double> peclet(n_nodes, 0.0);
+#pragma omp parallel for schedule(dynamic, 256)
+  for (int i = 0; i < n_nodes; ++i) {
+    const auto& st = stencils[i];
+    const auto& W = weights[i].weights;
+    const int n = static_cast<int>(st.size());
+    std::vector<double> coef(n, 0.0);
+    double b = 0.0;
+    auto apply = [&](int derivative, const std::vector<double>& values) {
+      double v = 0.0;
+      for (int j = 0; j < n; ++j) v += W(derivative, j) * values[st[j]];
+      return v;
+    };
+    if (d.bc[i] < 0) {
+      const double kx = apply(kDx, d.k), ky = apply(kDy, d.k);
+      const double bx = d.ax[i] - kx, by = d.ay[i] - ky;
+      for (int j = 0; j < n; ++j)
+        coef[j] = -d.k[i] * (W(kDxx, j) + W(kDyy, j)) + bx * W(kDx, j) + by * W(kDy, j);
+      coef[0] += d.c[i];
+      b = d.f[i];
+      const double speed = std::hypot(d.ax[i], d.ay[i]);
+      if (options.stabilization == Stabilization::Fic && speed > 0.0) {
+        // FIC streamline term: tau a . grad(residual), with the convective part of the residual.
+        const Vec2 a(d.ax[i], d.ay[i]);
+        const double h = speed / cloud.metric[i].length(a);  // spacing along the flow
+        const double pe = speed * h / (2.0 * d.k[i]);
+        const double tau = h * upwind_function(pe) / (2.0 * speed);
+        peclet[i] = pe;
+        stabilized[i] = pe > 0.01;
+        for (int j = 0; j < n; ++j)
+          coef[j] -= tau * (a.x() * a.x() * W(kDxx, j) + 2.0 * a.x() * a.y() * W(kDxy, j) + a.y() * a.y() * W(kDyy, j));
+        b -= tau * (a.x() * apply(kDx, d.f) + a.y() * apply(kDy, d.f));
+      }
+    } else if (d.bc[i] == static_cast<signed char>(BcType::Dirichlet)) {
+      coef[0] = 1.0;
+      b = d.g[i];
+    } else {
+      const Vec2& nrm = cloud.normal[i];
+      for (int j = 0; j < n; ++j) coef[j] = d.k[i] * (nrm.x() * W(kDx, j) + nrm.y() * W(kDy, j));
+      if (d.bc[i] == static_cast<signed char>(BcType::Robin)) coef[0] += d.alpha[i];
+      b = d.g[i];
+    }
+    double scale = 0.0;
+    for (double v : coef) scale = std::max(scale, std::abs(v));
+    scale = scale > 0.0 ? 1.0 / scale : 1.0;
+    rows[i].reserve(n);
+    for (int j = 0; j < n; ++j)
+      if (coef[j] != 0.0) rows[i].emplace_back(st[j], coef[j] * scale);
+    rhs(i) = b * scale;
+  }
+  std::vector<Eigen::Triplet<double>> triplets;
+  for (int i = 0; i < n_nodes; ++i) {
+    for (const auto& [j, v] : rows[i]) triplets.emplace_back(i, j, v);
+    s.stabilized_nodes += stabilized[i];
+    s.max_peclet = std::max(s.max_peclet, peclet[i]);
+  }
+  rows.clear();
+  rows.shrink_to_fit();
+  Eigen::SparseMatrix<double> A(n_nodes, n_nodes);
+  A.setFromTriplets(triplets.begin(), triplets.end());
+  triplets.clear();
+  triplets.shrink_to_fit();
+  A.makeCompressed();
+  s.nonzeros = static_cast<std::size_t>(A.nonZeros());
+  s.times.add("assembly", clock.seconds());
+
+  // Linear solve.
+  clock.restart();
+  const bool direct = options.linear_solver == LinearSolverKind::Direct ||
+                      (options.linear_solver == LinearSolverKind::Auto && cloud.size() <= options.direct_limit);
+  Eigen::VectorXd u;
+  if (direct) {
+    s.linear_solver = "direct (UMFPACK)";
+    Eigen::UmfPackLU<Eigen::SparseMatrix<double>> lu;
+    lu.compute(A);
+    if (lu.info() != Eigen::Success) {
+      s.message = "the system matrix is singular (UMFPACK could not factorise it)";
+    } else {
+      u = lu.solve(rhs);
+      if (lu.info() != Eigen::Success) s.message = "UMFPACK could not solve the system";
+    }
+  } else {
+    s.linear_solver = "BiCGSTAB + ILUT";
+    const Eigen::SparseMatrix<double, Eigen::RowMajor> Ar = A;
+    Eigen::BiCGSTAB<Eigen::SparseMatrix<double, Eigen::RowMajor>, Eigen::IncompleteLUT<double>> it;
+    it.preconditioner().setDroptol(options.ilut_drop);
+    it.preconditioner().setFillfactor(options.ilut_fill);
+    it.setTolerance(options.tolerance);
+    it.setMaxIterations(options.max_iterations);
+    it.compute(Ar);
+    if (it.info() != Eigen::Success) {
+      s.message = "the ILUT preconditioner failed (the system matrix may be singular)";
+    } else {
+      u = it.solve(rhs);
+      s.iterations = static_cast<int>(it.iterations());
+      if (it.info() != Eigen::Success)
+        s.message = "BiCGSTAB did not converge in " + std::to_string(s.iterations) + " iterations (estimated error " +
+                    std::to_string(it.error()) + ")";
+    }
+  }
+  if (u.size() == n_nodes && u.allFinite()) {
+    const double bnorm = rhs.norm();
+    s.residual = (A * u - rhs).norm() / (bnorm > 0.0 ? bnorm : 1.0);
+    if (s.message.empty() && !(s.residual < 1e-6)) s.message = "the solution's residual " + std::to_string(s.residual) + " is too large";
+  } else if (s.message.empty()) {
+    s.message = "the linear solve produced no finite solution";
+  }
+  s.converged = s.message.empty();
+  s.times.add("solve", clock.seconds());
+  out.u.assign(cloud.size(), 0.0);
+  if (u.size() == n_nodes) for (int i = 0; i < n_nodes; ++i) out.u[i] = u(i);
+  return out;
+}
+
+}  // namespace mfp::solver

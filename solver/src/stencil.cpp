@@ -1,0 +1,99 @@
+#include "mfp/solver/stencil.hpp"
+
+#include "mfp/core/point_index.hpp"
+#include "mfp/core/segment_index.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace mfp::solver {
+
+using core::Vec2;
+
+struct StencilBuilder::Impl {
+  core::PointIndex index;
+  core::SegmentIndex segments;
+  Impl(const core::Box2& b, std::vector<core::BoundarySegment> segs) : index(b), segments(std::move(segs)) {}
+};
+
+namespace {
+core::Box2 bounds_of(const core::PointCloud& c) {
+  core::Box2 b;
+  for (const auto& p : c.uv) b.extend(p);
+  return b.inflated(1e-9 * (1.0 + b.diagonal()));
+}
+}  // namespace
+
+namespace {
+std::vector<core::BoundarySegment> segments_of(const core::PointCloud& c) {
+  std::vector<core::BoundarySegment> out;
+  out.reserve(c.segments.size());
+  for (const auto& s : c.segments) out.push_back({s[0], s[1], c.uv[s[0]], c.uv[s[1]]});
+  return out;
+}
+}  // namespace
+
+StencilBuilder::StencilBuilder(const core::PointCloud& cloud)
+    : cloud_(cloud), impl_(new Impl(bounds_of(cloud), segments_of(cloud))) {
+  for (std::size_t i = 0; i < cloud.size(); ++i) impl_->index.insert(static_cast<int>(i), cloud.uv[i]);
+}
+
+StencilBuilder::~StencilBuilder() { delete impl_; }
+
+std::vector<int> StencilBuilder::build(int i, int n) const {
+  const Vec2 p = cloud_.uv[i];
+  const core::Metric2& m = cloud_.metric[i];
+  const Eigen::Matrix2d L = m.sqrt().matrix();
+  const int p_node = cloud_.kind[i] == core::NodeKind::Interior ? -1 : i;
+  const std::size_t want = static_cast<std::size_t>(3 * n);
+  struct Candidate {
+    double d;
+    int id;
+    int quadrant;
+  };
+  std::vector<Candidate> cand;
+  // Unit spacing in the metric: a disc of radius R holds about pi R^2 nodes.
+  double radius = std::sqrt(static_cast<double>(want) / std::numbers::pi) + 1.0;
+  for (int attempt = 0; attempt < 12; ++attempt, radius *= 2.0) {
+    cand.clear();
+    const Vec2 half = m.ellipse_half_widths(radius);
+    const double r2 = radius * radius;
+    impl_->index.query_box(core::Box2::around(p, half.x(), half.y()), [&](int j, const Vec2& q) {
+      if (j == i) return;
+      const Vec2 xi = L * (q - p);
+      const double d2 = xi.squaredNorm();
+      if (d2 > r2) return;
+      cand.push_back({d2, j, (xi.x() >= 0 ? 0 : 1) + (xi.y() >= 0 ? 0 : 2)});
+    });
+    if (cand.size() >= want || cand.size() + 1 >= cloud_.size()) break;
+  }
+  std::sort(cand.begin(), cand.end(), [](const Candidate& a, const Candidate& b) {
+    return a.d < b.d || (a.d == b.d && a.id < b.id);
+  });
+  // Visible candidates, nearest first, up to 3n.
+  std::vector<Candidate> visible;
+  visible.reserve(want);
+  for (const Candidate& c : cand) {
+    if (visible.size() >= want) break;
+    const int q_node = cloud_.kind[c.id] == core::NodeKind::Interior ? -1 : c.id;
+    if (!impl_->segments.crosses(p, cloud_.uv[c.id], p_node, q_node)) visible.push_back(c);
+  }
+  std::vector<int> stencil{i};
+  std::vector<char> taken(visible.size(), 0);
+  for (int quadrant = 0; quadrant < 4 && static_cast<int>(stencil.size()) < n; ++quadrant) {
+    for (std::size_t k = 0; k < visible.size(); ++k)
+      if (visible[k].quadrant == quadrant) {
+        stencil.push_back(visible[k].id);
+        taken[k] = 1;
+        break;
+      }
+  }
+  for (std::size_t k = 0; k < visible.size() && static_cast<int>(stencil.size()) < n; ++k)
+    if (!taken[k]) stencil.push_back(visible[k].id);
+  // Centre first, the rest by id for a canonical order.
+  std::sort(stencil.begin() + 1, stencil.end());
+  return stencil;
+}
+
+}  // namespace mfp::solver

@@ -1,0 +1,82 @@
+// WLS shape functions reproduce polynomials of their basis exactly.
+#include "mfp/solver/shape_functions.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+namespace mfp::solver {
+namespace {
+
+using core::Metric2;
+using core::Vec2;
+
+struct Poly {
+  // u = sum c_k x^a y^b over the monomials up to degree 3.
+  double c[10];
+  double operator()(const Vec2& p) const {
+    const double x = p.x(), y = p.y();
+    return c[0] + c[1] * x + c[2] * y + c[3] * x * x + c[4] * x * y + c[5] * y * y + c[6] * x * x * x +
+           c[7] * x * x * y + c[8] * x * y * y + c[9] * y * y * y;
+  }
+  double d(int which, const Vec2& p) const {
+    const double x = p.x(), y = p.y();
+    switch (which) {
+      case kValue: return (*this)(p);
+      case kDx: return c[1] + 2 * c[3] * x + c[4] * y + 3 * c[6] * x * x + 2 * c[7] * x * y + c[8] * y * y;
+      case kDy: return c[2] + c[4] * x + 2 * c[5] * y + c[7] * x * x + 2 * c[8] * x * y + 3 * c[9] * y * y;
+      case kDxx: return 2 * c[3] + 6 * c[6] * x + 2 * c[7] * y;
+      case kDxy: return c[4] + 2 * c[7] * x + 2 * c[8] * y;
+      case kDyy: return 2 * c[5] + 2 * c[8] * x + 6 * c[9] * y;
+    }
+    return 0;
+  }
+};
+
+// A cloud of n points around x0 with spacing h1 along `angle` and h2 across (stretched).
+std::vector<Vec2> cloud(std::mt19937& rng, const Vec2& x0, int n, double h1, double h2, double angle) {
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const Vec2 e1(std::cos(angle), std::sin(angle)), e2(-std::sin(angle), std::cos(angle));
+  std::vector<Vec2> pts{x0};
+  while (static_cast<int>(pts.size()) < n) pts.push_back(x0 + 1.8 * (u(rng) * h1 * e1 + u(rng) * h2 * e2));
+  return pts;
+}
+
+void check(int degree, int basis, double h1, double h2, int n, int seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int trial = 0; trial < 50; ++trial) {
+    const double angle = 3.0 * u(rng);
+    const Vec2 x0(u(rng), u(rng));
+    const auto pts = cloud(rng, x0, n, h1, h2, angle);
+    const ShapeWeights w = wls_weights(pts, Metric2::from_spacing(h1, h2, angle), basis);
+    ASSERT_TRUE(w.full_rank);
+    Poly p{};
+    for (int k = 0; k < (degree == 2 ? 6 : 10); ++k) p.c[k] = u(rng);
+    for (int d = 0; d < kDerivatives; ++d) {
+      double approx = 0.0;
+      for (int j = 0; j < n; ++j) approx += w.weights(d, j) * p(pts[j]);
+      const double want = p.d(d, x0);
+      // Relative to the size of the derivative's scale (1 / h^order).
+      const double order = d == 0 ? 0 : (d < 3 ? 1 : 2);
+      const double scale = std::pow(std::min(h1, h2), -order) * (1.0 + std::abs(p(x0)));
+      EXPECT_NEAR(approx, want, 1e-10 * scale) << "derivative " << d << " trial " << trial;
+    }
+  }
+}
+
+TEST(ShapeFunctions, QuadraticBasisReproducesQuadraticsOnRandomClouds) { check(2, 6, 0.05, 0.05, 12, 1); }
+TEST(ShapeFunctions, QuadraticBasisReproducesQuadraticsOnGradedClouds) { check(2, 6, 0.002, 0.002, 10, 2); }
+TEST(ShapeFunctions, QuadraticBasisReproducesQuadraticsOnStretchedClouds) { check(2, 6, 0.04, 0.002, 12, 3); }
+TEST(ShapeFunctions, CubicBasisReproducesCubics) { check(3, 10, 0.05, 0.05, 20, 4); }
+TEST(ShapeFunctions, CubicBasisReproducesCubicsOnStretchedClouds) { check(3, 10, 0.05, 0.0025, 20, 5); }
+
+TEST(ShapeFunctions, CollinearStencilIsRankDeficient) {
+  std::vector<Vec2> pts;
+  for (int j = 0; j < 10; ++j) pts.emplace_back(0.1 * j, 0.0);
+  EXPECT_FALSE(wls_weights(pts, Metric2::isotropic(0.1), 6).full_rank);
+}
+
+}  // namespace
+}  // namespace mfp::solver
