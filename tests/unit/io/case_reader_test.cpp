@@ -76,7 +76,7 @@ void expect_error(const std::string& text, int line, const std::string& key, con
 
 TEST(CaseReader, ErrorsNameFileLineAndKey) {
   const std::string sq(kSquare);
-  expect_error(sq + "metric:\n  h: 0.1\nsolver: {}\n", 11, "solver", "unknown key 'solver'");
+  expect_error(sq + "metric:\n  h: 0.1\nsolve: {}\n", 11, "solve", "unknown key 'solve'");
   expect_error(sq + "metric:\n  h: 0.1\ngenerator:\n  refinements: many\n", 12, "generator.refinements", "expected a finite number");
   expect_error(sq + "metric:\n  h: 0.1\ngenerator:\n  refinements: 0\n", 12, "generator.refinements", "out of range");
   expect_error("metric:\n  h: 0.1\n", 1, "geometry", "required key 'geometry' is missing");
