@@ -6,7 +6,7 @@
 
 namespace mfp::solver {
 
-ShapeWeights wls_weights(const std::vector<core::Vec2>& points, const core::Metric2& metric, int m) {
+ShapeWeights wls_weights(const std::vector<core::Vec2>& points, const core::Metric2& metric, int m, double width) {
   const int n = static_cast<int>(points.size());
   const Eigen::Matrix2d L = metric.sqrt().matrix();
   Eigen::MatrixXd B(n, m);
@@ -17,7 +17,7 @@ ShapeWeights wls_weights(const std::vector<core::Vec2>& points, const core::Metr
     xi[j] = L * (points[j] - points[0]);
     dmax = std::max(dmax, xi[j].norm());
   }
-  const double dm = 1.5 * dmax, c = 0.15 * dm;
+  const double dm = 1.5 * dmax, c = width * dm;
   const double tail = std::exp(-(dm / c) * (dm / c));
   for (int j = 0; j < n; ++j) {
     const double d = xi[j].norm();

@@ -154,12 +154,41 @@ Solution solve(const core::PointCloud& cloud, const Problem& problem, const Solv
   const NodeData d = sample_problem(cloud, problem);
   s.times.add("coefficients", clock.seconds());
 
+  // Flux conditions (Neumann, Robin) get a ghost node one metric unit outside along the
+  // normal: the boundary node then carries two equations, the PDE (on a stencil that the
+  // ghost makes two-sided) and the condition, and the ghost's value is the extra unknown.
+  std::vector<int> ghost_of(n_nodes, -1);
+  std::vector<Vec2> ghost_pos;
+  std::vector<int> ghost_owner;
+  for (int i = 0; i < n_nodes; ++i) {
+    if (d.bc[i] == static_cast<signed char>(BcType::Neumann) || d.bc[i] == static_cast<signed char>(BcType::Robin)) {
+      const Vec2& nrm = cloud.normal[i];
+      ghost_of[i] = n_nodes + static_cast<int>(ghost_pos.size());
+      ghost_pos.push_back(cloud.uv[i] + nrm / cloud.metric[i].length(nrm));
+      ghost_owner.push_back(i);
+    }
+  }
+  const int n_unknowns = n_nodes + static_cast<int>(ghost_pos.size());
+  auto position = [&](int j) -> const Vec2& { return j < n_nodes ? cloud.uv[j] : ghost_pos[j - n_nodes]; };
+  // Coefficients at a ghost are those of its boundary node.
+  auto extend = [&](const std::vector<double>& v) {
+    std::vector<double> out_v(v);
+    for (int owner : ghost_owner) out_v.push_back(v[owner]);
+    return out_v;
+  };
+  const std::vector<double> k_all = extend(d.k), f_all = extend(d.f);
+
   // Stencils and shape functions.
   clock.restart();
   const StencilBuilder builder(cloud);
   std::vector<std::vector<int>> stencils(n_nodes);
+  auto stencil_of = [&](int i, int size) {
+    std::vector<int> st = builder.build(i, size);
+    if (ghost_of[i] >= 0) st.insert(st.begin() + 1, ghost_of[i]);
+    return st;
+  };
 #pragma omp parallel for schedule(dynamic, 256)
-  for (int i = 0; i < n_nodes; ++i) stencils[i] = builder.build(i, options.stencil_size);
+  for (int i = 0; i < n_nodes; ++i) stencils[i] = stencil_of(i, options.stencil_size);
   s.times.add("stencils", clock.seconds());
 
   clock.restart();
@@ -172,12 +201,12 @@ Solution solve(const core::PointCloud& cloud, const Problem& problem, const Solv
     for (int attempt = 0; attempt < 4; ++attempt) {
       if (attempt > 0) {
         size = (3 * size + 1) / 2;
-        stencils[i] = builder.build(i, size);
+        stencils[i] = stencil_of(i, size);
         enlarged[i] = 1;
       }
       std::vector<Vec2> pts;
       pts.reserve(stencils[i].size());
-      for (int j : stencils[i]) pts.push_back(cloud.uv[j]);
+      for (int j : stencils[i]) pts.push_back(position(j));
       weights[i] = wls_weights(pts, cloud.metric[i], m);
       if (weights[i].full_rank && weights[i].condition <= options.max_condition) break;
     }
@@ -201,12 +230,21 @@ Solution solve(const core::PointCloud& cloud, const Problem& problem, const Solv
     return out;
   }
 
-  // Assembly: one row per node, rows equilibrated (scaled to a largest entry of 1).
+  // Assembly: one row per node and one per ghost, rows equilibrated (largest entry 1).
   clock.restart();
-  std::vector<std::vector<std::pair<int, double>>> rows(n_nodes);
-  Eigen::VectorXd rhs(n_nodes);
+  std::vector<std::vector<std::pair<int, double>>> rows(n_unknowns);
+  Eigen::VectorXd rhs(n_unknowns);
   std::vector<char> stabilized(n_nodes, 0);
   std::vector<double> peclet(n_nodes, 0.0);
+  auto store = [&](int row, const std::vector<int>& st, std::vector<double>& coef, double b) {
+    double scale = 0.0;
+    for (double v : coef) scale = std::max(scale, std::abs(v));
+    scale = scale > 0.0 ? 1.0 / scale : 1.0;
+    rows[row].reserve(st.size());
+    for (std::size_t j = 0; j < st.size(); ++j)
+      if (coef[j] != 0.0) rows[row].emplace_back(st[j], coef[j] * scale);
+    rhs(row) = b * scale;
+  };
 #pragma omp parallel for schedule(dynamic, 256)
   for (int i = 0; i < n_nodes; ++i) {
     const auto& st = stencils[i];
@@ -219,8 +257,10 @@ Solution solve(const core::PointCloud& cloud, const Problem& problem, const Solv
       for (int j = 0; j < n; ++j) v += W(derivative, j) * values[st[j]];
       return v;
     };
-    if (d.bc[i] < 0) {
-      const double kx = apply(kDx, d.k), ky = apply(kDy, d.k);
+    const bool dirichlet = d.bc[i] == static_cast<signed char>(BcType::Dirichlet);
+    if (!dirichlet) {
+      // The PDE, at interior nodes and at nodes with a flux condition.
+      const double kx = apply(kDx, k_all), ky = apply(kDy, k_all);
       const double bx = d.ax[i] - kx, by = d.ay[i] - ky;
       for (int j = 0; j < n; ++j)
         coef[j] = -d.k[i] * (W(kDxx, j) + W(kDyy, j)) + bx * W(kDx, j) + by * W(kDy, j);
@@ -237,39 +277,37 @@ Solution solve(const core::PointCloud& cloud, const Problem& problem, const Solv
         stabilized[i] = pe > 0.01;
         for (int j = 0; j < n; ++j)
           coef[j] -= tau * (a.x() * a.x() * W(kDxx, j) + 2.0 * a.x() * a.y() * W(kDxy, j) + a.y() * a.y() * W(kDyy, j));
-        b -= tau * (a.x() * apply(kDx, d.f) + a.y() * apply(kDy, d.f));
+        b -= tau * (a.x() * apply(kDx, f_all) + a.y() * apply(kDy, f_all));
       }
-    } else if (d.bc[i] == static_cast<signed char>(BcType::Dirichlet)) {
+      store(i, st, coef, b);
+    }
+    if (dirichlet) {
+      std::fill(coef.begin(), coef.end(), 0.0);
       coef[0] = 1.0;
-      b = d.g[i];
-    } else {
+      store(i, st, coef, d.g[i]);
+    } else if (ghost_of[i] >= 0) {
       const Vec2& nrm = cloud.normal[i];
       for (int j = 0; j < n; ++j) coef[j] = d.k[i] * (nrm.x() * W(kDx, j) + nrm.y() * W(kDy, j));
       if (d.bc[i] == static_cast<signed char>(BcType::Robin)) coef[0] += d.alpha[i];
-      b = d.g[i];
+      store(ghost_of[i], st, coef, d.g[i]);
     }
-    double scale = 0.0;
-    for (double v : coef) scale = std::max(scale, std::abs(v));
-    scale = scale > 0.0 ? 1.0 / scale : 1.0;
-    rows[i].reserve(n);
-    for (int j = 0; j < n; ++j)
-      if (coef[j] != 0.0) rows[i].emplace_back(st[j], coef[j] * scale);
-    rhs(i) = b * scale;
   }
   std::vector<Eigen::Triplet<double>> triplets;
+  for (int r = 0; r < n_unknowns; ++r)
+    for (const auto& [j, v] : rows[r]) triplets.emplace_back(r, j, v);
   for (int i = 0; i < n_nodes; ++i) {
-    for (const auto& [j, v] : rows[i]) triplets.emplace_back(i, j, v);
     s.stabilized_nodes += stabilized[i];
     s.max_peclet = std::max(s.max_peclet, peclet[i]);
   }
   rows.clear();
   rows.shrink_to_fit();
-  Eigen::SparseMatrix<double> A(n_nodes, n_nodes);
+  Eigen::SparseMatrix<double> A(n_unknowns, n_unknowns);
   A.setFromTriplets(triplets.begin(), triplets.end());
   triplets.clear();
   triplets.shrink_to_fit();
   A.makeCompressed();
   s.nonzeros = static_cast<std::size_t>(A.nonZeros());
+  s.ghost_nodes = ghost_pos.size();
   s.times.add("assembly", clock.seconds());
 
   // Linear solve.
@@ -306,7 +344,7 @@ Solution solve(const core::PointCloud& cloud, const Problem& problem, const Solv
                     std::to_string(it.error()) + ")";
     }
   }
-  if (u.size() == n_nodes && u.allFinite()) {
+  if (u.size() == n_unknowns && u.allFinite()) {
     const double bnorm = rhs.norm();
     s.residual = (A * u - rhs).norm() / (bnorm > 0.0 ? bnorm : 1.0);
     if (s.message.empty() && !(s.residual < 1e-6)) s.message = "the solution's residual " + std::to_string(s.residual) + " is too large";
@@ -316,7 +354,7 @@ Solution solve(const core::PointCloud& cloud, const Problem& problem, const Solv
   s.converged = s.message.empty();
   s.times.add("solve", clock.seconds());
   out.u.assign(cloud.size(), 0.0);
-  if (u.size() == n_nodes) for (int i = 0; i < n_nodes; ++i) out.u[i] = u(i);
+  if (u.size() == n_unknowns) for (int i = 0; i < n_nodes; ++i) out.u[i] = u(i);
   return out;
 }
 

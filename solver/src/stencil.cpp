@@ -53,6 +53,12 @@ std::vector<int> StencilBuilder::build(int i, int n) const {
     int quadrant;
   };
   std::vector<Candidate> cand;
+  // Quadrant frame: the coordinate axes inside, the tangent and inward normal at the boundary.
+  Vec2 axis_a(1.0, 0.0), axis_b(0.0, 1.0);
+  if (p_node >= 0 && cloud_.normal[i].squaredNorm() > 0.0) {
+    axis_b = -cloud_.normal[i];
+    axis_a = Vec2(axis_b.y(), -axis_b.x());
+  }
   // Unit spacing in the metric: a disc of radius R holds about pi R^2 nodes.
   double radius = std::sqrt(static_cast<double>(want) / std::numbers::pi) + 1.0;
   for (int attempt = 0; attempt < 12; ++attempt, radius *= 2.0) {
@@ -64,7 +70,8 @@ std::vector<int> StencilBuilder::build(int i, int n) const {
       const Vec2 xi = L * (q - p);
       const double d2 = xi.squaredNorm();
       if (d2 > r2) return;
-      cand.push_back({d2, j, (xi.x() >= 0 ? 0 : 1) + (xi.y() >= 0 ? 0 : 2)});
+      const Vec2 dq = q - p;
+      cand.push_back({d2, j, (dq.dot(axis_a) >= 0 ? 0 : 1) + (dq.dot(axis_b) >= 0 ? 0 : 2)});
     });
     if (cand.size() >= want || cand.size() + 1 >= cloud_.size()) break;
   }

@@ -6,7 +6,7 @@
 // that a stretched cloud is isotropic in xi. A polynomial basis p(xi) (quadratic, m = 6, or
 // cubic, m = 10) is fitted to nodal values in the weighted least-squares sense with the
 // normalised Gaussian weight of Onate et al.:
-//   w(d) = (exp(-(d/c)^2) - exp(-(dm/c)^2)) / (1 - exp(-(dm/c)^2)),  dm = 1.5 max |xi_j|, c = dm / 2.
+//   w(d) = (exp(-(d/c)^2) - exp(-(dm/c)^2)) / (1 - exp(-(dm/c)^2)),  dm = 1.5 max |xi_j|, c = width dm.
 // The fit is solved through the singular value decomposition of W^(1/2) P (never the
 // normal equations), which also gives the condition number. The result is, for each of
 // u, u_x, u_y, u_xx, u_xy, u_yy at x0, one weight per stencil node: D u(x0) ~ sum_j w_j u_j.
@@ -31,6 +31,7 @@ struct ShapeWeights {
 };
 
 // points[0] is the centre. basis_size is 6 (quadratic) or 10 (cubic).
-ShapeWeights wls_weights(const std::vector<core::Vec2>& points, const core::Metric2& metric, int basis_size);
+ShapeWeights wls_weights(const std::vector<core::Vec2>& points, const core::Metric2& metric, int basis_size,
+                         double width = 0.15);
 
 }  // namespace mfp::solver
