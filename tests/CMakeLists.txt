@@ -31,7 +31,9 @@ mfp_test(io_test
 
 mfp_test(e2e_test
   e2e/cases_test.cpp
-  e2e/cli_test.cpp)
+  e2e/cli_test.cpp
+  e2e/solver_test.cpp)
+target_link_libraries(e2e_test PRIVATE mfp_solver)
 add_dependencies(e2e_test mfp)
 
 mfp_test(solver_test

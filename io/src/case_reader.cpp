@@ -35,6 +35,8 @@ core::SourceRef Case::ref(const std::string& key) const {
     const auto cut = k.find_last_of(".[");
     k = cut == std::string::npos ? std::string() : k.substr(0, cut);
   }
+  const auto root = keys.find("");
+  if (root != keys.end()) return {file, root->second.line, root->second.column, key};
   return {file, 0, 0, key};
 }
 
@@ -368,7 +370,7 @@ class CaseReader {
 
   void read_solver(const YAML::Node& g) {
     yaml_.expect_map(g, "solver", {"stencil_size", "basis", "linear_solver", "stabilization", "max_condition",
-                                   "tolerance", "max_iterations", "direct_limit"});
+                                   "tolerance", "max_iterations", "direct_limit", "crosswind"});
     note(g, "solver");
     solver::SolverOptions& o = case_.solver;
     auto choice = [&](const char* k, std::initializer_list<const char*> names) -> int {
@@ -393,6 +395,7 @@ class CaseReader {
     if (g["direct_limit"]) o.direct_limit = static_cast<std::size_t>(std::max(0LL, yaml_.integer(g["direct_limit"], "solver.direct_limit")));
     if (g["max_condition"]) o.max_condition = yaml_.number(g["max_condition"], "solver.max_condition");
     if (g["tolerance"]) o.tolerance = yaml_.number(g["tolerance"], "solver.tolerance");
+    if (g["crosswind"]) o.crosswind = yaml_.number(g["crosswind"], "solver.crosswind");
     const std::string why = o.validate();
     if (!why.empty()) {
       const std::string field = why.substr(0, why.find(' '));

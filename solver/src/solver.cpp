@@ -35,6 +35,7 @@ std::string SolverOptions::validate() const {
   std::ostringstream out;
   if (stencil_size < basis_size() + 2 || stencil_size > 60)
     out << "stencil_size = " << stencil_size << " must be in [" << basis_size() + 2 << ", 60] for this basis";
+  else if (!(crosswind >= 0.0 && crosswind <= 1.0)) out << "crosswind = " << crosswind << " must be in [0, 1]";
   else if (!(max_condition > 1.0)) out << "max_condition = " << max_condition << " must be > 1";
   else if (!(tolerance > 0.0 && tolerance < 1.0)) out << "tolerance = " << tolerance << " must be in (0, 1)";
   else if (max_iterations < 1) out << "max_iterations = " << max_iterations << " must be >= 1";
@@ -268,7 +269,11 @@ Solution solve(const core::PointCloud& cloud, const Problem& problem, const Solv
       b = d.f[i];
       const double speed = std::hypot(d.ax[i], d.ay[i]);
       if (options.stabilization == Stabilization::Fic && speed > 0.0) {
-        // FIC streamline term: tau a . grad(residual), with the convective part of the residual.
+        // FIC streamline term: tau a . grad(residual), with the convective part of the
+        // residual; plus a crosswind diffusion of crosswind * tau |a|^2 across the flow, which
+        // keeps unresolved layers free of overshoots (it is O(h^2) where the cloud resolves
+        // the flow, since tau ~ h^2 / (12 k) there).
+        const double crosswind = options.crosswind;
         const Vec2 a(d.ax[i], d.ay[i]);
         const double h = speed / cloud.metric[i].length(a);  // spacing along the flow
         const double pe = speed * h / (2.0 * d.k[i]);
@@ -276,7 +281,8 @@ Solution solve(const core::PointCloud& cloud, const Problem& problem, const Solv
         peclet[i] = pe;
         stabilized[i] = pe > 0.01;
         for (int j = 0; j < n; ++j)
-          coef[j] -= tau * (a.x() * a.x() * W(kDxx, j) + 2.0 * a.x() * a.y() * W(kDxy, j) + a.y() * a.y() * W(kDyy, j));
+          coef[j] -= tau * (a.x() * a.x() * W(kDxx, j) + 2.0 * a.x() * a.y() * W(kDxy, j) + a.y() * a.y() * W(kDyy, j)) +
+                     crosswind * tau * (a.y() * a.y() * W(kDxx, j) - 2.0 * a.x() * a.y() * W(kDxy, j) + a.x() * a.x() * W(kDyy, j));
         b -= tau * (a.x() * apply(kDx, f_all) + a.y() * apply(kDy, f_all));
       }
       store(i, st, coef, b);

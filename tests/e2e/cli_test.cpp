@@ -183,3 +183,110 @@ TEST(Cli, BadFlagsAndMissingFilesExitTwo) {
 
 }  // namespace
 }  // namespace mfp
+
+namespace mfp {
+namespace {
+
+std::string solve_case(const std::string& problem, const std::string& extra = "") {
+  return "geometry:\n  curves:\n" + kOuter +
+         "    - {id: hole, type: circle, center: [0.5, 0.5], radius: 0.2}\n"
+         "  loops:\n    - [outer]\n    - [hole]\n"
+         "metric: {h: 0.05}\n" + problem + extra;
+}
+
+const std::string kGoodProblem =
+    "problem:\n  source: \"1\"\n  exact: \"x*y\"\n  boundary:\n"
+    "    - {curves: [outer], type: dirichlet, value: exact}\n"
+    "    - {curves: [hole], type: neumann, value: \"0\"}\n";
+
+class CliSolveBadInput : public ::testing::TestWithParam<BadCase> {};
+
+TEST_P(CliSolveBadInput, OneLineExitTwoNoOutput) {
+  const BadCase& bc = GetParam();
+  const auto dir = test::temp_dir(std::string("cli-solve-bad-") + bc.name);
+  const std::string path = test::write_file(dir / "case.yaml", bc.yaml);
+  const CliRun r = run_mfp("solve " + path + " -o " + (dir / "out").string(), dir);
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_NE(r.err.find(":" + std::to_string(bc.line) + ":"), std::string::npos) << "line " << bc.line << " in: " << r.err;
+  EXPECT_NE(r.err.find(bc.key), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find(bc.text), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "out"));
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Problems, CliSolveBadInput,
+    ::testing::Values(
+        BadCase{"no-problem", solve_case(""), 1, "problem", "needs a problem section"},
+        BadCase{"curve-without-condition",
+                solve_case("problem:\n  source: \"1\"\n  boundary:\n    - {curves: [outer], type: dirichlet, value: \"0\"}\n"), 12,
+                "problem.boundary", "'hole' has no condition"},
+        BadCase{"unknown-curve",
+                solve_case("problem:\n  boundary:\n    - {curves: [outer, rim], type: dirichlet, value: \"0\"}\n"), 11,
+                "problem.boundary[0].curves[1]", "no curve has the id 'rim'"},
+        BadCase{"unknown-variable",
+                solve_case("problem:\n  source: \"t*x\"\n  boundary:\n    - {curves: [outer, hole], type: dirichlet, value: \"0\"}\n"), 10,
+                "problem.source", "cannot parse"},
+        BadCase{"k-not-positive-somewhere",
+                solve_case("problem:\n  diffusion: \"x - 0.5\"\n  boundary:\n    - {curves: [outer, hole], type: dirichlet, value: \"0\"}\n"), 10,
+                "problem.diffusion", "must be > 0 at node"},
+        BadCase{"neumann-only",
+                solve_case("problem:\n  boundary:\n    - {curves: [outer, hole], type: neumann, value: \"0\"}\n"), 10,
+                "problem.boundary", "defined up to a constant"},
+        BadCase{"exact-without-exact",
+                solve_case("problem:\n  boundary:\n    - {curves: [outer, hole], type: dirichlet, value: exact}\n"), 11,
+                "problem.boundary[0].value", "needs problem.exact"},
+        BadCase{"velocity-for-poisson",
+                solve_case("problem:\n  velocity: [1, 0]\n  boundary:\n    - {curves: [outer, hole], type: dirichlet, value: \"0\"}\n"), 10,
+                "problem.velocity", "needs pde: convection_diffusion"},
+        BadCase{"unknown-condition",
+                solve_case("problem:\n  boundary:\n    - {curves: [outer, hole], type: periodic, value: \"0\"}\n"), 11,
+                "problem.boundary[0].type", "unknown condition"},
+        BadCase{"stencil-too-small", solve_case(kGoodProblem, "solver: {stencil_size: 5}\n"), 15, "solver.stencil_size",
+                "must be in"},
+        BadCase{"unknown-basis", solve_case(kGoodProblem, "solver: {basis: quartic}\n"), 15, "solver.basis", "unknown basis"}),
+    [](const ::testing::TestParamInfo<BadCase>& param_info) {
+      std::string n = param_info.param.name;
+      std::replace(n.begin(), n.end(), '-', '_');
+      return n;
+    });
+
+TEST(CliSolve, WritesSolutionColumnsAndErrors) {
+  const auto dir = test::temp_dir("cli-solve-good");
+  const std::string path = test::write_file(dir / "case.yaml", solve_case(kGoodProblem));
+  const CliRun r = run_mfp("solve " + path + " -o " + (dir / "out").string(), dir);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("errors: max "), std::string::npos) << r.out;
+  for (const char* f : {"cloud.csv", "solution.vtu", "summary.json"}) EXPECT_TRUE(std::filesystem::exists(dir / "out" / f));
+  std::ifstream csv(dir / "out" / "cloud.csv");
+  std::string header;
+  std::getline(csv, header);
+  EXPECT_EQ(header, "id,kind,x,y,z,pu,pv,m11,m12,m22,curve,nx,ny,alpha,nc,uh,uexact,err");
+}
+
+TEST(CliSolve, NumericalFailureExitsThreeAndWritesNothing) {
+  const auto dir = test::temp_dir("cli-solve-fail");
+  const std::string path =
+      test::write_file(dir / "case.yaml", solve_case(kGoodProblem, "solver: {linear_solver: iterative, max_iterations: 1}\n"));
+  const CliRun r = run_mfp("solve " + path + " -o " + (dir / "out").string(), dir);
+  EXPECT_EQ(r.code, 3) << r.err;
+  EXPECT_NE(r.err.find("did not converge"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "out"));
+}
+
+TEST(CliSolve, SameResultsOnOneAndTwoThreads) {
+  const auto dir = test::temp_dir("cli-solve-threads");
+  const std::string path = test::write_file(dir / "case.yaml", solve_case(kGoodProblem));
+  ASSERT_EQ(run_mfp("solve " + path + " -o " + (dir / "a").string() + " -j 1", dir).code, 0);
+  ASSERT_EQ(run_mfp("solve " + path + " -o " + (dir / "b").string() + " -j 2", dir).code, 0);
+  auto slurp = [](const std::filesystem::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+  };
+  EXPECT_EQ(slurp(dir / "a" / "cloud.csv"), slurp(dir / "b" / "cloud.csv"));
+}
+
+}  // namespace
+}  // namespace mfp

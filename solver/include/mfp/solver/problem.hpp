@@ -55,6 +55,8 @@ struct SolverOptions {
   // Auto picks the direct solver up to this many unknowns, the iterative one above.
   std::size_t direct_limit = 250'000;
   Stabilization stabilization = Stabilization::Fic;
+  // Crosswind diffusion, as a fraction of the streamline one (FIC only).
+  double crosswind = 0.25;  // in [0, 1]
   // A stencil whose scaled least-squares matrix has a larger condition number is enlarged
   // (by half its size, at most three times).
   double max_condition = 1e6;

@@ -1,0 +1,193 @@
+// The FPM solver end to end: convergence on manufactured solutions, stability of
+// convection-dominated flow, stencils that respect cracks, bad problem input.
+#include "mfp/io/case.hpp"
+#include "mfp/solver/solver.hpp"
+#include "mfp/solver/stencil.hpp"
+#include "support.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <regex>
+#include <sstream>
+
+namespace mfp {
+namespace {
+
+struct SolveRun {
+  std::size_t nodes = 0;
+  solver::ErrorNorms errors;
+  solver::SolveSummary summary;
+  std::vector<double> uh, exact;
+};
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+SolveRun run_text(const std::string& text, const std::string& name) {
+  const auto dir = test::temp_dir("solver-" + name);
+  const io::Case c = io::read_case(test::write_file(dir / "case.yaml", text));
+  const generator::Domain domain = generator::Domain::build(c.geometry);
+  const generator::GeneratedCloud g = generator::generate(domain, *c.metric.field, c.generator);
+  const solver::Solution s = solver::solve(g.cloud, io::make_problem(c, domain.size()), c.solver);
+  SolveRun r;
+  r.nodes = g.cloud.size();
+  r.summary = s.summary;
+  r.uh = s.u;
+  r.exact = io::exact_at(c, g.cloud);
+  r.errors = solver::error_norms(s.u, r.exact);
+  return r;
+}
+
+// Observed order in h: the least-squares slope of log(error) against log(h), h = N^(-1/2).
+double fitted_order(const std::vector<SolveRun>& runs) {
+  double sx = 0, sy = 0, sxx = 0, sxy = 0;
+  const double n = static_cast<double>(runs.size());
+  for (const SolveRun& r : runs) {
+    const double x = -0.5 * std::log(static_cast<double>(r.nodes)), y = std::log(r.errors.max_abs);
+    sx += x;
+    sy += y;
+    sxx += x * x;
+    sxy += x * y;
+  }
+  return (n * sxy - sx * sy) / (n * sxx - sx * sx);
+}
+
+std::vector<SolveRun> refine(const std::string& case_file, const std::string& from, const std::vector<std::string>& to) {
+  const std::string text = slurp(test::source_path(case_file));
+  std::vector<SolveRun> runs;
+  for (const std::string& replacement : to) {
+    std::string t = text;
+    const auto at = t.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    t.replace(at, from.size(), replacement);
+    runs.push_back(run_text(t, "refine"));
+    EXPECT_TRUE(runs.back().summary.converged) << runs.back().summary.message;
+  }
+  return runs;
+}
+
+TEST(SolverConvergence, PoissonOnTheUnitSquareIsSecondOrder) {
+  const auto runs = refine("cases/solver/poisson-square.yaml", "h: 0.02", {"h: 0.04", "h: 0.02", "h: 0.01", "h: 0.005"});
+  const double order = fitted_order(runs);
+  RecordProperty("order", std::to_string(order));
+  EXPECT_GE(order, 1.8);
+  EXPECT_LT(runs.back().errors.max_abs, 1e-4);
+}
+
+TEST(SolverConvergence, PoissonWithHolesAndMixedConditionsIsSecondOrder) {
+  const auto runs = refine("cases/solver/poisson-holes.yaml", "h: 0.02", {"h: 0.04", "h: 0.02", "h: 0.01", "h: 0.005"});
+  EXPECT_GE(fitted_order(runs), 1.8);
+  EXPECT_GT(runs.back().summary.ghost_nodes, 0u);  // the Neumann holes
+}
+
+TEST(SolverConvergence, ConvectionDiffusionLayerOnAnisotropicCloudsConverges) {
+  const std::string text = slurp(test::source_path("cases/solver/convection-layer.yaml"));
+  std::vector<SolveRun> runs;
+  for (double scale : {2.0, 1.0, 0.5, 0.25}) {
+    std::string t = text;
+    for (const char* v : {"x", "y"}) {
+      const std::string from = std::string("1/min(0.05, 0.002 + 0.15*(1-") + v + "))^2";
+      const std::string to = "1/(" + std::to_string(scale) + "*min(0.05, 0.002 + 0.15*(1-" + v + ")))^2";
+      t.replace(t.find(from), from.size(), to);
+    }
+    runs.push_back(run_text(t, "layer"));
+    // No oscillation: every value within the exact solution's range (to 2% of it).
+    const double lo = *std::min_element(runs.back().exact.begin(), runs.back().exact.end());
+    const double hi = *std::max_element(runs.back().exact.begin(), runs.back().exact.end());
+    for (double u : runs.back().uh) {
+      EXPECT_GE(u, lo - 0.02 * (hi - lo));
+      EXPECT_LE(u, hi + 0.02 * (hi - lo));
+    }
+  }
+  EXPECT_GE(fitted_order(runs), 1.5);
+}
+
+class Unresolved : public ::testing::TestWithParam<double> {};
+
+TEST_P(Unresolved, ConvectionDominatedLayersDoNotOscillate) {
+  const double eps = GetParam();  // global Peclet |a| L / eps up to 1.4e4
+  std::string t = slurp(test::source_path("cases/solver/convection-layer.yaml"));
+  const std::string e = std::to_string(eps);
+  t = std::regex_replace(t, std::regex("0\\.01\\)"), e + ")");
+  t = std::regex_replace(t, std::regex("diffusion: 0\\.01"), "diffusion: " + e);
+  t = std::regex_replace(t, std::regex("exp\\(-100\\)"), "exp(-1/" + e + ")");
+  t = std::regex_replace(t, std::regex("  tensor:\\n(    .*\\n){3}"), "  h: 0.05\n");
+  const SolveRun r = run_text(t, "unresolved");
+  ASSERT_TRUE(r.summary.converged);
+  EXPECT_GT(r.summary.max_peclet, 1.0);
+  const double lo = *std::min_element(r.exact.begin(), r.exact.end());
+  const double hi = *std::max_element(r.exact.begin(), r.exact.end());
+  const double over = *std::max_element(r.uh.begin(), r.uh.end()) - hi;
+  const double under = lo - *std::min_element(r.uh.begin(), r.uh.end());
+  EXPECT_LT(over, 0.03 * (hi - lo));
+  EXPECT_LT(under, 0.03 * (hi - lo));
+}
+
+INSTANTIATE_TEST_SUITE_P(Peclet, Unresolved, ::testing::Values(1e-2, 1e-3, 1e-4));
+
+TEST(SolverLinear, IterativeSolverAgreesWithDirect) {
+  std::string t = slurp(test::source_path("cases/solver/poisson-holes.yaml"));
+  const SolveRun direct = run_text(t, "direct");
+  t.replace(t.find("output:"), 7, "solver: {linear_solver: iterative}\noutput:");
+  const SolveRun iterative = run_text(t, "iterative");
+  ASSERT_TRUE(iterative.summary.converged) << iterative.summary.message;
+  EXPECT_GT(iterative.summary.iterations, 0);
+  double diff = 0;
+  for (std::size_t i = 0; i < direct.uh.size(); ++i) diff = std::max(diff, std::abs(direct.uh[i] - iterative.uh[i]));
+  EXPECT_LT(diff, 1e-7);
+}
+
+TEST(SolverLinear, NonConvergenceIsReportedNotSilent) {
+  std::string t = slurp(test::source_path("cases/solver/poisson-holes.yaml"));
+  t.replace(t.find("output:"), 7, "solver: {linear_solver: iterative, max_iterations: 1}\noutput:");
+  const SolveRun r = run_text(t, "noconv");
+  EXPECT_FALSE(r.summary.converged);
+  EXPECT_NE(r.summary.message.find("did not converge"), std::string::npos) << r.summary.message;
+}
+
+TEST(Stencils, NeverReachAcrossACrack) {
+  const io::Case c = io::read_case(test::source_path("cases/generator/cracked-plate.yaml"));
+  const generator::Domain domain = generator::Domain::build(c.geometry);
+  const generator::GeneratedCloud g = generator::generate(domain, *c.metric.field, c.generator);
+  const solver::StencilBuilder builder(g.cloud);
+  std::size_t near_crack = 0;
+  for (std::size_t i = 0; i < g.cloud.size(); ++i) {
+    const auto& p = g.cloud.uv[i];
+    if (g.cloud.kind[i] != core::NodeKind::Interior || p.x() > 0.45 || std::abs(p.y() - 0.5) > 0.05) continue;
+    ++near_crack;
+    const auto st = builder.build(static_cast<int>(i), 12);
+    EXPECT_EQ(st.size(), 12u);
+    for (int j : st) {
+      const auto& q = g.cloud.uv[j];
+      // Crack faces sit 1e-4 metric units off y = 0.5: a node on a face counts as its side.
+      EXPECT_GE((p.y() - 0.5) * (q.y() - 0.5), 0.0) << "node " << i << " reaches across the crack to " << j;
+    }
+  }
+  EXPECT_GT(near_crack, 10u);
+}
+
+TEST(Stencils, BalanceSurroundsInteriorNodes) {
+  const io::Case c = io::read_case(test::source_path("cases/generator/plate-with-holes.yaml"));
+  const generator::Domain domain = generator::Domain::build(c.geometry);
+  const generator::GeneratedCloud g = generator::generate(domain, *c.metric.field, c.generator);
+  const solver::StencilBuilder builder(g.cloud);
+  for (std::size_t i = 0; i < g.cloud.size(); i += 7) {
+    if (g.cloud.kind[i] != core::NodeKind::Interior) continue;
+    const auto st = builder.build(static_cast<int>(i), 12);
+    int quadrants[4] = {0, 0, 0, 0};
+    for (int j : st) {
+      const auto d = g.cloud.uv[j] - g.cloud.uv[i];
+      if (j != static_cast<int>(i)) ++quadrants[(d.x() >= 0 ? 0 : 1) + (d.y() >= 0 ? 0 : 2)];
+    }
+    for (int q : quadrants) EXPECT_GT(q, 0) << "interior node " << i;
+  }
+}
+
+}  // namespace
+}  // namespace mfp
