@@ -64,8 +64,8 @@ struct SolverOptions {
   double tolerance = 1e-10;
   int max_iterations = 5000;
   // ILUT preconditioner: drop tolerance and fill factor.
-  double ilut_drop = 1e-5;
-  int ilut_fill = 20;
+  double ilut_drop = 1e-4;
+  int ilut_fill = 10;
 
   int basis_size() const { return basis == Basis::Quadratic ? 6 : 10; }
   std::string validate() const;
