@@ -28,6 +28,7 @@ find_package(OpenMP REQUIRED)
 add_subdirectory(core)
 add_subdirectory(generator)
 add_subdirectory(solver)
+add_subdirectory(adapt)
 add_subdirectory(io)
 add_subdirectory(app)
 

@@ -4,6 +4,7 @@
 //   mfp solve cases/solver/poisson-square.yaml
 // Exit codes: 0 success, 2 bad input (one line on stderr naming file:line:column and the
 // key), 3 a numerical failure (reported, nothing written), 1 an internal error.
+#include "mfp/adapt/loop.hpp"
 #include "mfp/core/error.hpp"
 #include "mfp/generator/generator.hpp"
 #include "mfp/io/case.hpp"
@@ -18,6 +19,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 
 namespace {
@@ -110,6 +112,97 @@ int run_solve(const std::string& path, const std::string& out_dir) {
   return 0;
 }
 
+// convergence.csv of the completed levels (rewritten, atomically, after every level).
+std::string convergence_csv(const std::vector<std::vector<std::string>>& rows) {
+  std::string out = "level,points,err_max,err_rms,est_max,effectivity,alpha_1.1,nc_mean,t_generate,t_solve,t_estimate,t_fit,t_total\n";
+  for (const auto& r : rows) {
+    for (std::size_t k = 0; k < r.size(); ++k) out += (k ? "," : "") + r[k];
+    out += '\n';
+  }
+  return out;
+}
+
+// Least-squares slope of log(err) against log(points) over the last `count` rows.
+double fitted_rate(const std::vector<std::pair<double, double>>& points_err, std::size_t count) {
+  const std::size_t n = std::min(count, points_err.size());
+  if (n < 2) return 0.0;
+  double sx = 0, sy = 0, sxx = 0, sxy = 0;
+  for (std::size_t k = points_err.size() - n; k < points_err.size(); ++k) {
+    const double x = std::log(points_err[k].first), y = std::log(points_err[k].second);
+    sx += x;
+    sy += y;
+    sxx += x * x;
+    sxy += x * y;
+  }
+  const double dn = static_cast<double>(n);
+  return (dn * sxy - sx * sy) / (dn * sxx - sx * sx);
+}
+
+int run_adapt(const std::string& path, const std::string& out_dir) {
+  Loaded l = load(path);
+  if (!l.c.problem) throw InputError(l.c.ref("problem"), "mfp adapt needs a problem section (see docs/case-files.md)");
+  mfp::adapt::AdaptInputs in;
+  in.domain = &l.domain;
+  in.initial = l.c.metric.field;
+  in.generator = l.c.generator;
+  in.solver = l.c.solver;
+  in.adapt = l.c.adapt;
+  const std::string dir = out_dir.empty() ? l.c.output_dir : out_dir;
+  const bool exact = static_cast<bool>(l.c.problem->exact);
+  std::vector<std::vector<std::string>> rows;
+  std::vector<std::pair<double, double>> history;
+  auto fmt = [](double v) { return mfp::io::format_double(v); };
+  mfp::adapt::AdaptResult result;
+  try {
+    in.problem = mfp::io::make_problem(l.c, l.domain.size());
+    result = mfp::adapt::run_adaptive(
+        in,
+        [&](const mfp::adapt::LevelResult& r) {
+          char name[32];
+          std::snprintf(name, sizeof name, "level-%02d", r.level);
+          std::vector<double> err;
+          mfp::io::NodeColumns columns{{"uh", &r.uh}};
+          if (exact) {
+            err.resize(r.uh.size());
+            for (std::size_t i = 0; i < err.size(); ++i) err[i] = r.uh[i] - r.exact[i];
+            columns.push_back({"uexact", &r.exact});
+            columns.push_back({"err", &err});
+          }
+          columns.push_back({"est", &r.estimate});
+          mfp::io::OutputSet level(std::filesystem::path(dir) / name);
+          level.add("cloud.csv", mfp::io::cloud_csv(r.cloud, r.quality, columns));
+          level.add("cloud.vtu", mfp::io::cloud_vtu(r.cloud, r.quality, columns));
+          level.add("cloud.svg", mfp::io::cloud_svg(r.cloud, r.quality, r.boundary,
+                                                    l.c.name + " level " + std::to_string(r.level) + ": " +
+                                                        std::to_string(r.cloud.size()) + " points"));
+          level.commit();
+          const auto& q = r.generator.final_pass().quality;
+          rows.push_back({std::to_string(r.level), std::to_string(r.cloud.size()), exact ? fmt(r.err_max) : "",
+                          exact ? fmt(r.err_rms) : "", fmt(r.est_max), exact ? fmt(r.effectivity) : "", fmt(q.alpha_r),
+                          fmt(q.nc_mean), fmt(r.t_generate), fmt(r.t_solve), fmt(r.t_estimate), fmt(r.t_fit), fmt(r.t_total)});
+          history.emplace_back(static_cast<double>(r.cloud.size()), exact ? r.err_max : r.est_max);
+          mfp::io::OutputSet table(dir);
+          table.add("convergence.csv", convergence_csv(rows));
+          table.commit();
+        },
+        [](const std::string& line) { std::printf("adapt: %s\n", line.c_str()); });
+  } catch (const InputError& e) {
+    throw l.c.locate(e);
+  }
+  std::printf("\n%6s %10s %12s %12s %12s %12s\n", "level", "points", "err_max", "err_rms", "est_max", "effectivity");
+  for (const auto& r : rows)
+    std::printf("%6s %10s %12s %12s %12s %12s\n", r[0].c_str(), r[1].c_str(), r[2].substr(0, 10).c_str(),
+                r[3].substr(0, 10).c_str(), r[4].substr(0, 10).c_str(), r[5].substr(0, 6).c_str());
+  std::printf("stopped: %s; rate over the last %zu levels: %.2f (slope of log %s against log points)\n",
+              result.stop_reason.c_str(), std::min<std::size_t>(4, history.size()), fitted_rate(history, 4),
+              exact ? "err_max" : "est_max");
+  if (result.failed) {
+    std::fprintf(stderr, "mfp: %s: %s\n", path.c_str(), result.stop_reason.c_str());
+    return 3;
+  }
+  return 0;
+}
+
 int run_generate(const std::string& path, const std::string& out_dir) {
   Loaded l = load(path);
   const mfp::generator::GeneratedCloud result = generate_cloud(l);
@@ -150,6 +243,9 @@ int main(int argc, char** argv) {
   int threads = 0;
   app.add_option("-j,--threads", threads, "threads for parallel phases (default: OMP_NUM_THREADS or all cores)")
       ->check(CLI::Range(1, 1024));
+  CLI::App* adapt = app.add_subcommand("adapt", "run the adaptive loop: generate, solve, estimate, fit, regenerate");
+  adapt->add_option("case", case_path, "case file (YAML)")->required();
+  adapt->add_option("-o,--output", out_dir, "output folder (overrides output.dir)");
   CLI::App* check = app.add_subcommand("check", "validate a case and estimate its point count");
   check->add_option("case", case_path, "case file (YAML)")->required();
 
@@ -169,6 +265,7 @@ int main(int argc, char** argv) {
     if (threads > 0) omp_set_num_threads(threads);
     if (*gen) return run_generate(case_path, out_dir);
     if (*solve) return run_solve(case_path, out_dir);
+    if (*adapt) return run_adapt(case_path, out_dir);
     if (*check) return run_check(case_path);
   } catch (const InputError& e) {
     std::fprintf(stderr, "mfp: %s\n", e.what());

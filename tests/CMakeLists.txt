@@ -39,3 +39,7 @@ add_dependencies(e2e_test mfp)
 mfp_test(solver_test
   unit/solver/shape_functions_test.cpp)
 target_link_libraries(solver_test PRIVATE mfp_solver)
+
+mfp_test(adapt_test
+  unit/adapt/metric_ops_test.cpp)
+target_link_libraries(adapt_test PRIVATE mfp_adapt)

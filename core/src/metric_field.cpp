@@ -4,6 +4,10 @@
 
 #include <nanoflann.hpp>
 
+#include <Eigen/Eigenvalues>
+
+#include <cmath>
+
 namespace mfp::core {
 
 namespace {
@@ -47,5 +51,49 @@ std::size_t BackgroundMesh::nearest(const Vec2& uv) const {
 }
 
 Metric2 BackgroundMesh::at(const Vec2& uv) const { return metrics_[nearest(uv)]; }
+
+void BackgroundMesh::nearest_k(const Vec2& uv, std::size_t k, std::vector<std::size_t>& index,
+                               std::vector<double>& dist2) const {
+  k = std::min(k, points_.size());
+  index.resize(k);
+  dist2.resize(k);
+  const double query[2] = {uv.x(), uv.y()};
+  const std::size_t found = tree_->index.knnSearch(query, k, index.data(), dist2.data());
+  index.resize(found);
+  dist2.resize(found);
+}
+
+Eigen::Matrix2d log_spd(const Metric2& m) {
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> es(m.matrix());
+  const Eigen::Vector2d l = es.eigenvalues().array().log();
+  return es.eigenvectors() * l.asDiagonal() * es.eigenvectors().transpose();
+}
+
+Metric2 exp_symmetric(const Eigen::Matrix2d& s) {
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> es(0.5 * (s + s.transpose()));
+  const Eigen::Vector2d l = es.eigenvalues().array().exp();
+  return Metric2::from_matrix(es.eigenvectors() * l.asDiagonal() * es.eigenvectors().transpose());
+}
+
+SmoothBackgroundMesh::SmoothBackgroundMesh(std::vector<Vec2> points, std::vector<Metric2> metrics, std::size_t k)
+    : mesh_(std::move(points), std::move(metrics)), k_(k) {
+  logs_.reserve(mesh_.metrics().size());
+  for (const Metric2& m : mesh_.metrics()) logs_.push_back(log_spd(m));
+}
+
+Metric2 SmoothBackgroundMesh::at(const Vec2& uv) const {
+  thread_local std::vector<std::size_t> index;
+  thread_local std::vector<double> dist2;
+  mesh_.nearest_k(uv, k_, index, dist2);
+  const double d1 = dist2.empty() ? 0.0 : dist2[0];
+  Eigen::Matrix2d sum = Eigen::Matrix2d::Zero();
+  double wsum = 0.0;
+  for (std::size_t j = 0; j < index.size(); ++j) {
+    const double w = 1.0 / (dist2[j] + 0.0625 * d1 + 1e-300);
+    sum += w * logs_[index[j]];
+    wsum += w;
+  }
+  return exp_symmetric(sum / wsum);
+}
 
 }  // namespace mfp::core

@@ -52,7 +52,7 @@ class CaseReader {
   CaseReader(const std::string& path, Case& c) : yaml_(path), case_(c) {}
 
   void read(const YAML::Node& root) {
-    yaml_.expect_map(root, "", {"name", "geometry", "metric", "generator", "problem", "solver", "output"});
+    yaml_.expect_map(root, "", {"name", "geometry", "metric", "generator", "problem", "solver", "adapt", "output"});
     note(root, "");
     case_.name = root["name"] ? yaml_.string(root["name"], "name") : std::filesystem::path(case_.file).stem().string();
     read_geometry(yaml_.require(root, "", "geometry"));
@@ -60,6 +60,7 @@ class CaseReader {
     if (root["generator"]) read_generator(root["generator"]);
     if (root["problem"]) read_problem(root["problem"]);
     if (root["solver"]) read_solver(root["solver"]);
+    if (root["adapt"]) read_adapt(root["adapt"]);
     case_.output_dir = "out/" + case_.name;
     if (root["output"]) {
       const YAML::Node out = root["output"];
@@ -404,6 +405,60 @@ class CaseReader {
       const YAML::Node at = g[field] ? g[field] : g;
       yaml_.fail(at, "solver." + field, why);
     }
+  }
+
+  void read_adapt(const YAML::Node& g) {
+    yaml_.expect_map(g, "adapt", {"levels", "target_error", "max_points", "estimator", "norm", "lp", "h_min", "h_max",
+                                  "max_anisotropy", "gradation", "mode", "anisotropic", "growth", "coupling"});
+    note(g, "adapt");
+    case_.has_adapt = true;
+    adapt::AdaptOptions& o = case_.adapt;
+    auto pick = [&](const char* k, std::initializer_list<const char*> names) -> int {
+      const std::string key = std::string("adapt.") + k;
+      const std::string v = yaml_.string(g[k], key);
+      int idx = 0;
+      std::string all;
+      for (const char* name : names) {
+        if (v == name) return idx;
+        all += std::string(all.empty() ? "" : ", ") + name;
+        ++idx;
+      }
+      yaml_.fail(g[k], key, "unknown " + std::string(k) + " '" + v + "'; one of " + all);
+    };
+    auto num = [&](const char* k, double& field) {
+      if (g[k]) {
+        note(g[k], std::string("adapt.") + k);
+        field = yaml_.number(g[k], std::string("adapt.") + k);
+      }
+    };
+    if (g["levels"]) o.levels = static_cast<int>(yaml_.integer(g["levels"], "adapt.levels"));
+    if (g["max_points"]) {
+      const long long v = yaml_.integer(g["max_points"], "adapt.max_points");
+      if (v < 1) yaml_.fail(g["max_points"], "adapt.max_points", "max_points must be >= 1");
+      o.max_points = static_cast<std::size_t>(v);
+    }
+    if (g["estimator"]) o.estimator = pick("estimator", {"recovery", "exact"}) == 0 ? adapt::Estimator::Recovery : adapt::Estimator::Exact;
+    if (g["norm"]) o.norm = pick("norm", {"max", "rms"}) == 0 ? adapt::Norm::Max : adapt::Norm::Rms;
+    if (g["mode"]) o.mode = pick("mode", {"adaptive", "uniform"}) == 0 ? adapt::Mode::Adaptive : adapt::Mode::Uniform;
+    if (g["anisotropic"]) o.anisotropic = yaml_.boolean(g["anisotropic"], "adapt.anisotropic");
+    num("target_error", o.target_error);
+    num("lp", o.lp);
+    num("h_min", o.h_min);
+    num("h_max", o.h_max);
+    num("max_anisotropy", o.max_anisotropy);
+    num("gradation", o.gradation);
+    num("growth", o.growth);
+    num("coupling", o.fit.coupling);
+    if (o.estimator == adapt::Estimator::Exact && !(case_.problem && case_.problem->exact))
+      yaml_.fail(g["estimator"], "adapt.estimator", "estimator: exact needs problem.exact");
+    const std::string why = o.validate();
+    if (!why.empty()) {
+      std::string field = why.substr(0, why.find(' '));
+      if (why.rfind("h_min", 0) == 0 && why.find("exceed") != std::string::npos) field = "h_min";
+      const YAML::Node at = g[field] ? g[field] : g;
+      yaml_.fail(at, "adapt." + field, why);
+    }
+    if (!(o.fit.coupling >= 0.0)) yaml_.fail(g["coupling"], "adapt.coupling", "coupling must be >= 0");
   }
 
   YamlReader yaml_;

@@ -219,7 +219,8 @@ nlohmann::json solve_summary_json(const solver::SolveSummary& s, const solver::E
   j["nodes"] = s.nodes;
   j["threads"] = s.threads;
   j["stencils"] = {{"min", s.stencil_min},       {"max", s.stencil_max},           {"mean", s.stencil_mean},
-                   {"enlarged", s.stencils_enlarged}, {"failed", s.stencils_failed}, {"max_condition", s.max_condition}};
+                   {"enlarged", s.stencils_enlarged}, {"failed", s.stencils_failed}, {"max_condition", s.max_condition},
+                   {"reweighted", s.stencils_reweighted}, {"nonpositive", s.stencils_nonpositive}};
   j["stabilization"] = {{"nodes", s.stabilized_nodes}, {"max_peclet", s.max_peclet}};
   j["linear_solver"] = {{"name", s.linear_solver}, {"nonzeros", s.nonzeros}, {"iterations", s.iterations},
                         {"residual", s.residual},  {"converged", s.converged}, {"message", s.message}};

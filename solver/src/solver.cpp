@@ -183,33 +183,79 @@ Solution solve(const core::PointCloud& cloud, const Problem& problem, const Solv
   clock.restart();
   const StencilBuilder builder(cloud);
   std::vector<std::vector<int>> stencils(n_nodes);
-  auto stencil_of = [&](int i, int size) {
-    std::vector<int> st = builder.build(i, size);
+  auto stencil_of = [&](int i, int size, const core::Metric2& metric) {
+    std::vector<int> st = builder.build(i, size, metric);
     if (ghost_of[i] >= 0) st.insert(st.begin() + 1, ghost_of[i]);
     return st;
   };
 #pragma omp parallel for schedule(dynamic, 256)
-  for (int i = 0; i < n_nodes; ++i) stencils[i] = stencil_of(i, options.stencil_size);
+  for (int i = 0; i < n_nodes; ++i) stencils[i] = stencil_of(i, options.stencil_size, cloud.metric[i]);
   s.times.add("stencils", clock.seconds());
 
   clock.restart();
   const int m = options.basis_size();
   std::vector<ShapeWeights> weights(n_nodes);
   std::vector<char> enlarged(n_nodes, 0);
+  // A PDE row needs a positive centre weight of -Laplace; where an irregular stencil gives a
+  // non-positive one, the weight is widened (0.15, 0.3, 0.5 dm) and then the stencil enlarged.
+  auto laplace_centre = [](const ShapeWeights& w) { return -(w.weights(kDxx, 0) + w.weights(kDyy, 0)); };
+  std::vector<char> repaired(n_nodes, 0);
 #pragma omp parallel for schedule(dynamic, 256)
   for (int i = 0; i < n_nodes; ++i) {
-    int size = options.stencil_size;
-    for (int attempt = 0; attempt < 4; ++attempt) {
-      if (attempt > 0) {
-        size = (3 * size + 1) / 2;
-        stencils[i] = stencil_of(i, size);
-        enlarged[i] = 1;
+    const bool pde_row = d.bc[i] != static_cast<signed char>(BcType::Dirichlet);
+    ShapeWeights best;
+    std::vector<int> best_stencil;
+    double best_centre = -INFINITY;
+    bool done = false;
+    // Attempts: the node's metric at growing sizes; then, for a node whose metric does not
+    // match its neighbourhood, the isotropic metric of its actual spacing (the distance to
+    // its 6th nearest node).
+    for (int frame = 0; frame < 2 && !done; ++frame) {
+      core::Metric2 metric = cloud.metric[i];
+      if (frame == 1) {
+        if (!pde_row) break;
+        const std::vector<int> near = builder.build(i, 7, core::Metric2());
+        double far = 0.0;
+        for (int j : near) far = std::max(far, (cloud.uv[j] - cloud.uv[i]).norm());
+        if (!(far > 0.0)) break;
+        metric = core::Metric2::isotropic(far / std::sqrt(2.0));
       }
+      int size = options.stencil_size;
+      for (int attempt = 0; attempt < 4 && !done; ++attempt) {
+        if (attempt > 0 || frame > 0) {
+          if (attempt > 0) size = (3 * size + 1) / 2;
+          stencils[i] = stencil_of(i, size, metric);
+        }
+        std::vector<Vec2> pts;
+        pts.reserve(stencils[i].size());
+        for (int j : stencils[i]) pts.push_back(position(j));
+        for (double width : {0.15, 0.3, 0.5}) {
+          ShapeWeights w = wls_weights(pts, metric, m, width);
+          if (!w.full_rank || w.condition > options.max_condition) break;  // enlarge instead
+          const double centre = pde_row ? laplace_centre(w) : 1.0;
+          if (centre > best_centre) {
+            best_centre = centre;
+            best = std::move(w);
+            best_stencil = stencils[i];
+          }
+          if (centre > 0.0) {
+            done = true;
+            break;
+          }
+          repaired[i] = 1;
+        }
+        if (attempt > 0 && !done) enlarged[i] = 1;
+      }
+    }
+    if (!best_stencil.empty() && best_centre <= 0.0 && pde_row) repaired[i] = 2;
+    if (best_stencil.empty()) {
+      // Every attempt was rank deficient: keep the last, reported as failed below.
       std::vector<Vec2> pts;
-      pts.reserve(stencils[i].size());
       for (int j : stencils[i]) pts.push_back(position(j));
       weights[i] = wls_weights(pts, cloud.metric[i], m);
-      if (weights[i].full_rank && weights[i].condition <= options.max_condition) break;
+    } else {
+      weights[i] = std::move(best);
+      stencils[i] = std::move(best_stencil);
     }
   }
   s.times.add("shape_functions", clock.seconds());
@@ -221,6 +267,8 @@ Solution solve(const core::PointCloud& cloud, const Problem& problem, const Solv
     s.stencil_max = std::max(s.stencil_max, size);
     size_sum += size;
     s.stencils_enlarged += enlarged[i];
+    s.stencils_reweighted += repaired[i] == 1;
+    s.stencils_nonpositive += repaired[i] == 2;
     if (!weights[i].full_rank) ++s.stencils_failed;
     else s.max_condition = std::max(s.max_condition, weights[i].condition);
   }

@@ -41,12 +41,11 @@ StencilBuilder::StencilBuilder(const core::PointCloud& cloud)
 
 StencilBuilder::~StencilBuilder() { delete impl_; }
 
-std::vector<int> StencilBuilder::build(int i, int n) const {
+std::vector<int> StencilBuilder::build(int i, int n, const core::Metric2& m) const {
   const Vec2 p = cloud_.uv[i];
-  const core::Metric2& m = cloud_.metric[i];
   const Eigen::Matrix2d L = m.sqrt().matrix();
   const int p_node = cloud_.kind[i] == core::NodeKind::Interior ? -1 : i;
-  const std::size_t want = static_cast<std::size_t>(3 * n);
+  const std::size_t want = static_cast<std::size_t>(8 * n);
   struct Candidate {
     double d;
     int id;

@@ -52,6 +52,34 @@ TEST(GeneratorCase, RefinementSequenceConvergesOnTheFighter) {
   EXPECT_EQ(test::count_outside(r.cloud, domain), 0u);
 }
 
+TEST(GeneratorCase, BackgroundMeshDrivesEveryPass) {
+  const auto dir = test::temp_dir("background-case");
+  std::string csv = "x,y,m11,m12,m22\n";
+  for (int j = 0; j <= 20; ++j)
+    for (int i = 0; i <= 20; ++i) {
+      const double x = i / 20.0, y = j / 20.0, h = 0.02 + 0.03 * x;
+      csv += std::to_string(x) + "," + std::to_string(y) + "," + std::to_string(1 / (h * h)) + ",0," +
+             std::to_string(1 / (h * h)) + "\n";
+    }
+  test::write_file(dir / "bg.csv", csv);
+  const std::string path = test::write_file(dir / "case.yaml",
+                                            "geometry:\n  curves:\n    - {id: o, type: polyline, points: [[0,0],[1,0],[1,1],[0,1]], "
+                                            "closed: true}\n  loops: [[o]]\nmetric: {background: bg.csv}\n"
+                                            "generator: {refinements: 2}\n");
+  const io::Case c = io::read_case(path);
+  const generator::Domain domain = generator::Domain::build(c.geometry);
+  const generator::GeneratedCloud r = generator::generate(domain, *c.metric.field, c.generator);
+  ASSERT_EQ(r.summary.passes.size(), 2u);
+  // The given mesh is the background of both passes: they make the same cloud.
+  EXPECT_EQ(r.summary.passes[0].interior, r.summary.passes[1].interior);
+  const auto& q = r.summary.final_pass().quality;
+  EXPECT_GE(q.alpha_r, 0.80);
+  EXPECT_GE(q.fraction_nc_2_6, 0.80);
+  EXPECT_EQ(test::count_outside(r.cloud, domain), 0u);
+  // Every node carries the metric of its nearest background node.
+  for (std::size_t i = 0; i < r.cloud.size(); ++i) ASSERT_EQ(r.cloud.metric[i], c.metric.field->at(r.cloud.uv[i]));
+}
+
 TEST(GeneratorCase, SameCaseGivesTheSameCloudBitForBit) {
   const io::Case c = io::read_case(test::source_path("cases/generator/cracked-plate.yaml"));
   const generator::Domain domain = generator::Domain::build(c.geometry);

@@ -108,6 +108,22 @@ TEST(SolverConvergence, ConvectionDiffusionLayerOnAnisotropicCloudsConverges) {
   EXPECT_GE(fitted_order(runs), 1.5);
 }
 
+TEST(SolverConvergence, PoissonOnTheGradedPlateCloudConverges) {
+  // The graded metric of cases/generator/plate-with-holes.yaml (spacing 0.012 at the holes
+  // to 0.06 away), scaled by 1, 1/2, 1/4.
+  const std::string text = slurp(test::source_path("cases/solver/poisson-holes.yaml"));
+  const std::string graded =
+      "min(0.06, 0.012 + 0.12*min(abs(sqrt((x-0.5)^2+(y-0.5)^2)-0.2), abs(sqrt((x-1.4)^2+(y-0.5)^2)-0.25)))";
+  std::vector<SolveRun> runs;
+  for (const char* scale : {"1", "0.5", "0.25"}) {
+    std::string t = text;
+    t.replace(t.find("h: 0.02"), 7, std::string("h: \"") + scale + "*" + graded + "\"");
+    runs.push_back(run_text(t, "graded"));
+    EXPECT_TRUE(runs.back().summary.converged);
+  }
+  EXPECT_GE(fitted_order(runs), 1.8);
+}
+
 class Unresolved : public ::testing::TestWithParam<double> {};
 
 TEST_P(Unresolved, ConvectionDominatedLayersDoNotOscillate) {

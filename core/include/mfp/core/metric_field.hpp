@@ -39,6 +39,8 @@ class BackgroundMesh final : public MetricField {
   Metric2 at(const Vec2& uv) const override;
   // Index of the background node nearest to uv (deterministic for a given mesh).
   std::size_t nearest(const Vec2& uv) const;
+  // The k nearest background nodes, nearest first.
+  void nearest_k(const Vec2& uv, std::size_t k, std::vector<std::size_t>& index, std::vector<double>& dist2) const;
 
   const std::vector<Vec2>& points() const { return points_; }
   const std::vector<Metric2>& metrics() const { return metrics_; }
@@ -49,5 +51,25 @@ class BackgroundMesh final : public MetricField {
   std::vector<Metric2> metrics_;
   std::unique_ptr<Tree> tree_;
 };
+
+// A continuous alternative to the nearest-node field (the paper mentions interpolation as
+// the smoother choice): the log-Euclidean weighted mean of the metrics of the k nearest
+// background nodes, exp(sum_j w_j log M_j / sum_j w_j), w_j = 1 / (d_j^2 + (0.25 d_1)^2 + tiny),
+// d_1 the distance to the nearest. The adaptive loop uses it so that the metric of the
+// next level varies smoothly between the background nodes.
+class SmoothBackgroundMesh final : public MetricField {
+ public:
+  SmoothBackgroundMesh(std::vector<Vec2> points, std::vector<Metric2> metrics, std::size_t k = 6);
+  Metric2 at(const Vec2& uv) const override;
+
+ private:
+  BackgroundMesh mesh_;
+  std::vector<Eigen::Matrix2d> logs_;
+  std::size_t k_;
+};
+
+// log and exp of SPD / symmetric 2x2 matrices.
+Eigen::Matrix2d log_spd(const Metric2& m);
+Metric2 exp_symmetric(const Eigen::Matrix2d& s);
 
 }  // namespace mfp::core

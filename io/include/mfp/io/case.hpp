@@ -3,6 +3,7 @@
 // docs/case-files.md.
 #pragma once
 
+#include "mfp/adapt/loop.hpp"
 #include "mfp/core/error.hpp"
 #include "mfp/core/metric_field.hpp"
 #include "mfp/core/point_cloud.hpp"
@@ -51,6 +52,8 @@ struct Case {
   generator::GeneratorOptions generator;
   std::optional<ProblemSpec> problem;
   solver::SolverOptions solver;
+  adapt::AdaptOptions adapt;
+  bool has_adapt = false;
   std::string output_dir;
   // Where each key that was read stands in the file.
   std::map<std::string, core::SourceRef> keys;

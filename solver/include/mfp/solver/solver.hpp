@@ -28,6 +28,8 @@ struct SolveSummary {
   double stencil_mean = 0.0;
   std::size_t stencils_enlarged = 0;  // ill-conditioned at first, enlarged
   std::size_t stencils_failed = 0;    // still rank deficient after enlargement
+  std::size_t stencils_reweighted = 0;  // needed a wider weight for a positive Laplace centre
+  std::size_t stencils_nonpositive = 0; // no positive Laplace centre found (kept the best)
   double max_condition = 0.0;
   std::size_t stabilized_nodes = 0;   // nodes where the FIC term is active (Peclet > 0.01)
   double max_peclet = 0.0;

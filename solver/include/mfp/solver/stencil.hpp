@@ -2,7 +2,7 @@
 // the node's own metric, so that a stretched cloud gets a stretched stencil. Only nodes that
 // the centre sees (the segment crosses no boundary segment) are taken, so a stencil never
 // reaches across a crack or a hole. Balance rule: the nearest candidate of every quadrant
-// (in the metric-normalised frame) that has one among the 3n nearest is taken first, then
+// (in the metric-normalised frame) that has one among the 8n nearest is taken first, then
 // the rest by distance; at the boundary the quadrants outside the domain are empty and the
 // stencil is one-sided.
 #pragma once
@@ -22,7 +22,10 @@ class StencilBuilder {
 
   // The stencil of node i with n nodes (fewer when fewer are reachable), centre first,
   // deterministic (ties by node id). Thread-safe.
-  std::vector<int> build(int i, int n) const;
+  std::vector<int> build(int i, int n) const { return build(i, n, cloud_.metric[i]); }
+  // The same in another metric (the solver's fallback for nodes whose own metric does not
+  // match their neighbourhood).
+  std::vector<int> build(int i, int n, const core::Metric2& metric) const;
 
  private:
   struct Impl;

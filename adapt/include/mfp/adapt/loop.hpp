@@ -1,0 +1,79 @@
+// The adaptive loop the paper proposes in its conclusions: generate, solve, estimate, fit,
+// regenerate. Level 0 uses the case's metric; level k+1 regenerates the cloud with the
+// cloud of level k and its new metrics as the background mesh (nearest node, Eq. 6).
+#pragma once
+
+#include "mfp/adapt/metric_fit.hpp"
+#include "mfp/core/metric_field.hpp"
+#include "mfp/generator/generator.hpp"
+#include "mfp/solver/solver.hpp"
+
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace mfp::adapt {
+
+enum class Estimator { Recovery, Exact };
+enum class Norm { Max, Rms };
+enum class Mode { Adaptive, Uniform };
+
+struct AdaptOptions {
+  int levels = 8;                 // levels to run at most (>= 1)
+  double target_error = 0.0;      // stop when the estimate (or the true error with estimator exact) is below; 0: off
+  std::size_t max_points = 200'000;  // stop before a level would exceed this many points
+  Estimator estimator = Estimator::Recovery;
+  Norm norm = Norm::Max;          // the norm of the stopping test and of the report's headline error
+  double lp = 4.0;                // p of the Lp-optimal normalisation (> 0)
+  double h_min = 0.0;             // smallest spacing (0: 1e-5 x model size)
+  double h_max = 0.0;             // largest spacing (0: 0.1 x model size)
+  double max_anisotropy = 100.0;  // largest h1 / h2 (>= 1)
+  double gradation = 1.3;         // growth factor beta per unit metric length (>= 1)
+  double growth = 2.0;            // target point count of level k+1 = growth x points of level k (> 1)
+  Mode mode = Mode::Adaptive;     // uniform: the case's spacing halved at every level
+  bool anisotropic = true;        // false: isotropic metrics
+  FitOptions fit;
+
+  std::string validate() const;
+};
+
+// One completed level.
+struct LevelResult {
+  int level = 0;
+  core::PointCloud cloud;
+  generator::NodeQuality quality;
+  std::vector<core::BoundarySegment> boundary;
+  generator::GeneratorSummary generator;
+  solver::SolveSummary solve;
+  std::vector<double> uh, uh_cubic, estimate;  // estimate = |uh - uh_cubic|
+  std::vector<double> exact;                   // empty without an exact solution
+  double err_max = 0.0, err_rms = 0.0;          // true errors (exact known)
+  double est_max = 0.0, est_rms = 0.0;
+  double effectivity = 0.0;                     // est / err in the chosen norm
+  double t_generate = 0.0, t_solve = 0.0, t_estimate = 0.0, t_fit = 0.0, t_total = 0.0;
+  FitSummary fit;
+  std::size_t anisotropic_nodes = 0;            // fitted metrics with h1/h2 >= 10
+};
+
+struct AdaptInputs {
+  const generator::Domain* domain = nullptr;
+  std::shared_ptr<const core::MetricField> initial;  // level 0's metric
+  generator::GeneratorOptions generator;
+  solver::Problem problem;
+  solver::SolverOptions solver;
+  AdaptOptions adapt;
+};
+
+struct AdaptResult {
+  int levels = 0;
+  std::string stop_reason;  // "target error reached", "maximum levels", "point budget", or a failure
+  bool failed = false;
+};
+
+// Runs the loop; on_level is called after each completed level (it writes the level's
+// files) before the next starts; log receives one line per level.
+AdaptResult run_adaptive(const AdaptInputs& in, const std::function<void(const LevelResult&)>& on_level,
+                         const std::function<void(const std::string&)>& log);
+
+}  // namespace mfp::adapt

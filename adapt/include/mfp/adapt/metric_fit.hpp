@@ -1,0 +1,65 @@
+// The least-squares metric fit (Ceres). For every node i with stencil edges d_ij and
+// directional targets t_ij (the squared metric length each edge should have), find
+// M_i = exp(S_i), S_i symmetric (log-Euclidean: M_i is SPD by construction), minimising
+//   sum_ij rho( log(d_ij^T M_i d_ij) - log(t_ij) )^2 + coupling sum_(i,j) ||S_i - S_j||_F^2,
+// with rho the Huber loss. Solved as per-node Ceres problems in parallel (3 unknowns and
+// ~11 residuals each, DENSE_QR), by block Jacobi on the coupling: a first sweep fits every
+// node alone, a second refits it with the coupling to its neighbours' first-sweep metrics.
+// (One global problem with SPARSE_NORMAL_CHOLESKY took 229 s for 54565 nodes; see
+// docs/adapt.md.)
+#pragma once
+
+#include "mfp/core/metric.hpp"
+
+#include <string>
+#include <vector>
+
+namespace mfp::adapt {
+
+struct FitOptions {
+  double coupling = 0.05;    // weight of ||S_i - S_j||^2 (>= 0)
+  double huber = 1.0;        // Huber loss scale of the log residuals (> 0)
+  int max_iterations = 50;   // Levenberg-Marquardt iterations (>= 1)
+  bool anisotropic = true;   // false: M_i = exp(s_i) I
+  int threads = 1;
+};
+
+struct FitSummary {
+  double initial_cost = 0.0, final_cost = 0.0;
+  int iterations = 0;
+  double seconds = 0.0;
+  bool usable = false;
+  std::string message;
+};
+
+// x: node positions; edges[i]: (j, target t_ij) pairs of node i (targets > 0).
+std::vector<core::Metric2> fit_metrics(const std::vector<core::Vec2>& x,
+                                       const std::vector<std::vector<std::pair<int, double>>>& edges,
+                                       const FitOptions& options, FitSummary& summary);
+
+// exp(S) of the symmetric matrix S = [[s0, s1], [s1, s2]] in closed form.
+template <class T>
+void exp_symmetric(const T* s, T* m) {
+  using std::cosh;
+  using std::exp;
+  using std::sinh;
+  using std::sqrt;
+  const T mean = 0.5 * (s[0] + s[2]);
+  const T a = 0.5 * (s[0] - s[2]);
+  const T r2 = a * a + s[1] * s[1];
+  T ch, sh_over_r;
+  if (r2 < T(1e-12)) {
+    ch = T(1.0) + 0.5 * r2;
+    sh_over_r = T(1.0) + r2 / 6.0;
+  } else {
+    const T r = sqrt(r2);
+    ch = cosh(r);
+    sh_over_r = sinh(r) / r;
+  }
+  const T e = exp(mean);
+  m[0] = e * (ch + sh_over_r * a);
+  m[1] = e * sh_over_r * s[1];
+  m[2] = e * (ch - sh_over_r * a);
+}
+
+}  // namespace mfp::adapt

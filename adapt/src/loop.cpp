@@ -1,0 +1,200 @@
+#include "mfp/adapt/loop.hpp"
+
+#include "mfp/adapt/estimate.hpp"
+#include "mfp/adapt/metric_ops.hpp"
+#include "mfp/core/error.hpp"
+#include "mfp/core/timer.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+namespace mfp::adapt {
+
+std::string AdaptOptions::validate() const {
+  std::ostringstream out;
+  if (levels < 1) out << "levels = " << levels << " must be >= 1";
+  else if (!(target_error >= 0.0)) out << "target_error = " << target_error << " must be >= 0";
+  else if (max_points < 1) out << "max_points must be >= 1";
+  else if (!(lp > 0.0)) out << "lp = " << lp << " must be > 0";
+  else if (!(h_min >= 0.0)) out << "h_min = " << h_min << " must be >= 0";
+  else if (!(h_max >= 0.0)) out << "h_max = " << h_max << " must be >= 0";
+  else if (h_min > 0.0 && h_max > 0.0 && h_min > h_max) out << "h_min = " << h_min << " must not exceed h_max = " << h_max;
+  else if (!(max_anisotropy >= 1.0)) out << "max_anisotropy = " << max_anisotropy << " must be >= 1";
+  else if (!(gradation >= 1.0)) out << "gradation = " << gradation << " must be >= 1";
+  else if (!(growth > 1.0)) out << "growth = " << growth << " must be > 1";
+  return out.str();
+}
+
+namespace {
+
+class ScaledField final : public core::MetricField {
+ public:
+  ScaledField(std::shared_ptr<const core::MetricField> base, double s) : base_(std::move(base)), s_(s) {}
+  core::Metric2 at(const core::Vec2& p) const override { return base_->at(p).scaled(s_); }
+
+ private:
+  std::shared_ptr<const core::MetricField> base_;
+  double s_;
+};
+
+}  // namespace
+
+AdaptResult run_adaptive(const AdaptInputs& in, const std::function<void(const LevelResult&)>& on_level,
+                         const std::function<void(const std::string&)>& log) {
+  const std::string invalid = in.adapt.validate();
+  MFP_CHECK(invalid.empty(), "AdaptOptions: " + invalid);
+  const AdaptOptions& o = in.adapt;
+  const generator::Domain& domain = *in.domain;
+  const double size = domain.size();
+  const double h_min = o.h_min > 0.0 ? o.h_min : 1e-5 * size;
+  const double h_max = o.h_max > 0.0 ? o.h_max : 0.1 * size;
+  AdaptResult result;
+  std::shared_ptr<const core::MetricField> field = in.initial;
+  solver::SolverOptions cubic = in.solver;
+  cubic.basis = solver::Basis::Cubic;
+  cubic.stencil_size = std::max(cubic.stencil_size, 20);
+  const bool exact_known = static_cast<bool>(in.problem.exact);
+
+  for (int level = 0; level < o.levels; ++level) {
+    core::Stopwatch total, clock;
+    LevelResult r;
+    r.level = level;
+    generator::GeneratorOptions gopt = in.generator;
+    gopt.max_points = std::max(gopt.max_points, o.max_points);
+    generator::GeneratedCloud g = generator::generate(domain, *field, gopt);
+    r.t_generate = clock.seconds();
+    r.cloud = std::move(g.cloud);
+    r.quality = std::move(g.quality);
+    r.boundary = std::move(g.boundary);
+    r.generator = g.summary;
+    if (r.cloud.size() > o.max_points && level > 0) {
+      result.stop_reason = "point budget (the next level would have " + std::to_string(r.cloud.size()) + " points)";
+      break;
+    }
+
+    clock.restart();
+    solver::Solution s = solver::solve(r.cloud, in.problem, in.solver);
+    if (!s.summary.converged) {
+      result.stop_reason = "level " + std::to_string(level) + " failed: " + s.summary.message;
+      result.failed = true;
+      break;
+    }
+    solver::Solution s3 = solver::solve(r.cloud, in.problem, cubic);
+    r.t_solve = clock.seconds();
+    r.solve = s.summary;
+    r.uh = std::move(s.u);
+    r.uh_cubic = s3.summary.converged ? std::move(s3.u) : r.uh;
+
+    clock.restart();
+    const std::size_t n = r.cloud.size();
+    r.estimate.resize(n);
+    double est2 = 0.0;
+    for (std::size_t i = 0; i < n; ++i) {
+      r.estimate[i] = std::abs(r.uh[i] - r.uh_cubic[i]);
+      r.est_max = std::max(r.est_max, r.estimate[i]);
+      est2 += r.estimate[i] * r.estimate[i];
+    }
+    r.est_rms = std::sqrt(est2 / static_cast<double>(n));
+    if (exact_known) {
+      r.exact.resize(n);
+      for (std::size_t i = 0; i < n; ++i) r.exact[i] = in.problem.exact(r.cloud.uv[i]);
+      const solver::ErrorNorms e = solver::error_norms(r.uh, r.exact);
+      r.err_max = e.max_abs;
+      r.err_rms = e.rms_abs;
+      const double err = o.norm == Norm::Max ? r.err_max : r.err_rms;
+      const double est = o.norm == Norm::Max ? r.est_max : r.est_rms;
+      r.effectivity = err > 0.0 ? est / err : 0.0;
+    }
+    const bool last = level + 1 == o.levels;
+    const double headline = o.estimator == Estimator::Exact && exact_known ? (o.norm == Norm::Max ? r.err_max : r.err_rms)
+                                                                            : (o.norm == Norm::Max ? r.est_max : r.est_rms);
+    const bool reached = o.target_error > 0.0 && headline <= o.target_error;
+    const double next_points = o.growth * static_cast<double>(n);
+
+    // The next level's metric.
+    std::vector<core::Metric2> next;
+    if (!last && !reached && o.mode == Mode::Adaptive) {
+      const std::vector<double>& values = o.estimator == Estimator::Exact && exact_known ? r.exact : r.uh_cubic;
+      const auto hessians = recover_hessians(r.cloud, values);
+      const auto edges = directional_errors(r.cloud, hessians, o.anisotropic);
+      r.t_estimate = clock.seconds();
+      clock.restart();
+      // Targets of O(1): divide by the median directional error.
+      std::vector<double> all;
+      for (const auto& e : edges)
+        for (const auto& [j, t] : e) all.push_back(t);
+      std::nth_element(all.begin(), all.begin() + all.size() / 2, all.end());
+      const double tau = all.empty() || all[all.size() / 2] <= 0.0 ? 1.0 : all[all.size() / 2];
+      auto targets = edges;
+      for (auto& e : targets)
+        for (auto& [j, t] : e) t = std::max(t / tau, 1e-12);
+      FitOptions fo = o.fit;
+      fo.anisotropic = o.anisotropic;
+      std::vector<core::Metric2> fitted = fit_metrics(r.cloud.uv, targets, fo, r.fit);
+      if (!r.fit.usable) {
+        r.t_fit = clock.seconds();
+        r.t_total = total.seconds();
+        on_level(r);
+        result.levels = level + 1;
+        result.stop_reason = "level " + std::to_string(level) + ": the metric fit failed: " + r.fit.message;
+        result.failed = true;
+        break;
+      }
+      // Lp normalisation to the next level's point count, then clipping and gradation.
+      std::vector<double> area(n);
+      double area_sum = 0.0;
+      for (std::size_t i = 0; i < n; ++i) area_sum += area[i] = 1.0 / std::sqrt(r.cloud.metric[i].det());
+      for (double& a : area) a *= domain.area() / area_sum;
+      next = lp_normalize(fitted, area, next_points, o.lp);
+      for (auto& m : next) m = clip(m, h_min, h_max, o.max_anisotropy);
+      std::vector<std::pair<int, int>> pairs;
+      for (std::size_t i = 0; i < n; ++i)
+        for (const auto& [j, t] : edges[i])
+          if (static_cast<std::size_t>(j) > i) pairs.emplace_back(static_cast<int>(i), j);
+      gradate(r.cloud.uv, next, pairs, o.gradation);
+      for (const auto& m : next) {
+        const core::Principal p = m.principal();
+        if (p.h1 >= 10.0 * p.h2) ++r.anisotropic_nodes;
+      }
+      r.t_fit = clock.seconds();
+    } else {
+      r.t_estimate = clock.seconds();
+    }
+    r.t_total = total.seconds();
+    on_level(r);
+    result.levels = level + 1;
+    {
+      char line[256];
+      std::snprintf(line, sizeof line, "level %d: %zu points, est_max %.3e%s, alpha_1.1 %.3f, stencils reweighted %zu nonpositive %zu, %.2f s",
+                    level, n, r.est_max, exact_known ? (", err_max " + std::to_string(r.err_max)).c_str() : "",
+                    r.generator.final_pass().quality.alpha_r, r.solve.stencils_reweighted, r.solve.stencils_nonpositive, r.t_total);
+      log(line);
+    }
+    if (reached) {
+      result.stop_reason = "target error reached";
+      break;
+    }
+    if (last) {
+      result.stop_reason = "maximum levels";
+      break;
+    }
+    if (next_points > static_cast<double>(o.max_points) && o.mode == Mode::Adaptive) {
+      result.stop_reason = "point budget (the next level would aim at " + std::to_string(std::llround(next_points)) + " points)";
+      break;
+    }
+    if (o.mode == Mode::Uniform) {
+      field = std::make_shared<ScaledField>(in.initial, std::pow(4.0, level + 1));
+      // The uniform level k+1 has about 4x the points of level k.
+      if (4.0 * static_cast<double>(n) > static_cast<double>(o.max_points)) {
+        result.stop_reason = "point budget";
+        break;
+      }
+    } else {
+      field = std::make_shared<core::SmoothBackgroundMesh>(r.cloud.uv, std::move(next));
+    }
+  }
+  return result;
+}
+
+}  // namespace mfp::adapt

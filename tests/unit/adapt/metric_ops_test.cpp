@@ -1,0 +1,124 @@
+// Metric construction for adaptation: the Ceres fit, Lp normalisation, clipping,
+// intersection and gradation.
+#include "mfp/adapt/metric_fit.hpp"
+#include "mfp/adapt/metric_ops.hpp"
+#include "mfp/core/metric_field.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+namespace mfp::adapt {
+namespace {
+
+TEST(MetricFit, RecoversAKnownMetricFromExactDirectionalErrorsOfAQuadratic) {
+  // u = 1/2 x^T H x has directional errors e = 1/2 d^T H d along every edge d; with targets
+  // t = e / tau the fit must return M = H / (2 tau) at every node (no coupling needed).
+  const Metric2 h = Metric2::from_spacing(0.2, 0.01, 0.4);  // an SPD "Hessian"
+  const double tau = 3.0;
+  std::mt19937 rng(9);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::vector<Vec2> x;
+  for (int i = 0; i < 60; ++i) x.emplace_back(u(rng), u(rng));
+  std::vector<std::vector<std::pair<int, double>>> edges(x.size());
+  for (std::size_t i = 0; i < x.size(); ++i)
+    for (std::size_t j = 0; j < x.size(); ++j)
+      if (i != j && (x[i] - x[j]).norm() < 0.3) edges[i].emplace_back(static_cast<int>(j), 0.5 * h.length_squared(x[j] - x[i]) / tau);
+  FitOptions o;
+  o.coupling = 0.0;
+  FitSummary s;
+  const auto m = fit_metrics(x, edges, o, s);
+  ASSERT_TRUE(s.usable) << s.message;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    if (edges[i].size() < 3) continue;
+    EXPECT_NEAR(m[i].a(), h.a() / (2 * tau), 1e-6 * h.a() / tau);
+    EXPECT_NEAR(m[i].b(), h.b() / (2 * tau), 1e-6 * h.a() / tau);
+    EXPECT_NEAR(m[i].c(), h.c() / (2 * tau), 1e-6 * h.c() / tau);
+  }
+  // With coupling the exact answer is unchanged (all nodes agree).
+  o.coupling = 0.1;
+  const auto mc = fit_metrics(x, edges, o, s);
+  EXPECT_NEAR(mc[0].a(), m[0].a(), 1e-6 * m[0].a());
+}
+
+TEST(MetricFit, ExpSymmetricMatchesTheEigenDecomposition) {
+  const double s[3] = {0.3, -0.7, 1.1};
+  double m[3];
+  exp_symmetric(s, m);
+  Eigen::Matrix2d S;
+  S << s[0], s[1], s[1], s[2];
+  const Metric2 want = core::exp_symmetric(S);
+  EXPECT_NEAR(m[0], want.a(), 1e-12);
+  EXPECT_NEAR(m[1], want.b(), 1e-12);
+  EXPECT_NEAR(m[2], want.c(), 1e-12);
+}
+
+TEST(LpNormalize, HitsTheTargetCount) {
+  std::mt19937 rng(2);
+  std::uniform_real_distribution<double> u(0.1, 10.0);
+  std::vector<Metric2> m;
+  std::vector<double> area;
+  for (int i = 0; i < 500; ++i) {
+    m.push_back(Metric2::from_spacing(u(rng), u(rng), u(rng)));
+    area.push_back(0.002 * u(rng));
+  }
+  for (double p : {1.0, 2.0, 4.0}) {
+    const auto out = lp_normalize(m, area, 12345.0, p);
+    double count = 0.0;
+    for (std::size_t i = 0; i < out.size(); ++i) count += std::sqrt(out[i].det()) * area[i];
+    EXPECT_NEAR(count, 12345.0, 1e-9 * 12345.0);
+    // Independent of the input's scale.
+    std::vector<Metric2> scaled;
+    for (const auto& x : m) scaled.push_back(x.scaled(7.0));
+    EXPECT_NEAR(lp_normalize(scaled, area, 12345.0, p)[3].a(), out[3].a(), 1e-9 * out[3].a());
+  }
+}
+
+TEST(Clip, BoundsSpacingsAndAnisotropy) {
+  const Metric2 c = clip(Metric2::from_spacing(10.0, 1e-6, 0.3), 1e-3, 1.0, 50.0);
+  const core::Principal p = c.principal();
+  EXPECT_NEAR(p.h2, 1e-3, 1e-12);
+  EXPECT_NEAR(p.h1, 50.0 * 1e-3, 1e-9);
+}
+
+TEST(Intersect, IsSmallerThanBothAndTheLargestSuch) {
+  const Metric2 a = Metric2::from_spacing(1.0, 0.1, 0.0), b = Metric2::from_spacing(1.0, 0.1, 1.2);
+  const Metric2 m = intersect(a, b);
+  for (int k = 0; k < 360; ++k) {
+    const Vec2 d(std::cos(k * M_PI / 180), std::sin(k * M_PI / 180));
+    EXPECT_GE(m.length(d), a.length(d) * (1 - 1e-9));
+    EXPECT_GE(m.length(d), b.length(d) * (1 - 1e-9));
+  }
+  EXPECT_NEAR(intersect(a, a).a(), a.a(), 1e-9 * a.a());
+}
+
+TEST(Gradate, BoundsTheGrowthAlongEveryEdge) {
+  // A line of nodes with a spacing jump of 100 in the middle.
+  std::vector<Vec2> x;
+  std::vector<Metric2> m;
+  std::vector<std::pair<int, int>> edges;
+  for (int i = 0; i < 100; ++i) {
+    x.emplace_back(0.01 * i, 0.0);
+    m.push_back(Metric2::isotropic(i < 50 ? 0.001 : 0.1));
+    if (i > 0) edges.emplace_back(i - 1, i);
+  }
+  const double beta = 1.3;
+  gradate(x, m, edges, beta);
+  for (const auto& [i, j] : edges) {
+    for (int dir = 0; dir < 2; ++dir) {
+      const int a = dir ? j : i, b = dir ? i : j;
+      const double l = m[a].distance(x[a], x[b]);
+      const double eta = 1.0 / (1.0 + (beta - 1.0) * l);
+      // M_b >= eta^2 M_a: spacings grow by at most 1 + (beta - 1) l along the edge.
+      for (int k = 0; k < 8; ++k) {
+        const Vec2 d(std::cos(k * 0.4), std::sin(k * 0.4));
+        EXPECT_GE(m[b].length(d), eta * m[a].length(d) * (1 - 1e-5));
+      }
+    }
+  }
+  EXPECT_LT(1.0 / std::sqrt(m[50].a()), 0.05);  // the coarse side was refined next to the jump
+}
+
+}  // namespace
+}  // namespace mfp::adapt
