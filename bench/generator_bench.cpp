@@ -7,6 +7,8 @@
 // requested size; c = 0.00109 gives about 1e6 points).
 #include "mfp/generator/generator.hpp"
 
+#include "bench_support.hpp"
+
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -18,17 +20,6 @@ using mfp::core::Metric2;
 using mfp::core::Vec2;
 namespace gen = mfp::generator;
 
-gen::Domain unit_square() {
-  gen::Geometry g;
-  gen::Curve c;
-  c.id = "outer";
-  const std::vector<Vec2> p{{0, 0}, {1, 0}, {1, 1}, {0, 1}, {0, 0}};
-  for (int i = 0; i < 4; ++i) c.pieces.push_back(gen::NurbsCurve::line(p[i], p[i + 1]));
-  g.curves.push_back(c);
-  g.loops.push_back({{0, false, {}}});
-  return gen::Domain::build(g);
-}
-
 class Graded final : public mfp::core::MetricField {
  public:
   explicit Graded(double c) : c_(c) {}
@@ -39,7 +30,7 @@ class Graded final : public mfp::core::MetricField {
 };
 
 void run(benchmark::State& state, const mfp::core::MetricField& field) {
-  const gen::Domain domain = unit_square();
+  const gen::Domain domain = mfp::bench::unit_square();
   gen::GeneratorOptions options;
   options.max_points = 10'000'000;
   gen::GeneratedCloud r;

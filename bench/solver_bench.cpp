@@ -7,6 +7,8 @@
 #include "mfp/generator/generator.hpp"
 #include "mfp/solver/solver.hpp"
 
+#include "bench_support.hpp"
+
 #include <benchmark/benchmark.h>
 #include <sys/resource.h>
 
@@ -20,14 +22,7 @@ namespace gen = mfp::generator;
 namespace sol = mfp::solver;
 
 void Poisson(benchmark::State& state) {
-  gen::Geometry g;
-  gen::Curve c;
-  c.id = "outer";
-  const std::vector<Vec2> p{{0, 0}, {1, 0}, {1, 1}, {0, 1}, {0, 0}};
-  for (int i = 0; i < 4; ++i) c.pieces.push_back(gen::NurbsCurve::line(p[i], p[i + 1]));
-  g.curves.push_back(c);
-  g.loops.push_back({{0, false, {}}});
-  const gen::Domain domain = gen::Domain::build(g);
+  const gen::Domain domain = mfp::bench::unit_square();
   const double h = 1.0 / std::sqrt(static_cast<double>(state.range(0)));
   gen::GeneratorOptions gopt;
   gopt.max_points = 10'000'000;

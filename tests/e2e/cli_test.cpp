@@ -13,6 +13,13 @@
 namespace mfp {
 namespace {
 
+std::string slurp(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
 struct CliRun {
   int code = -1;
   std::string out, err;
@@ -24,12 +31,6 @@ CliRun run_mfp(const std::string& args, const std::filesystem::path& dir) {
   const int status = std::system(cmd.c_str());
   CliRun r;
   r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  auto slurp = [](const std::string& p) {
-    std::ifstream in(p);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
-  };
   r.out = slurp(out_file);
   r.err = slurp(err_file);
   return r;
@@ -82,12 +83,6 @@ TEST(Cli, SameCaseGivesByteIdenticalCloudCsv) {
   const std::string path = test::write_file(dir / "tiny.yaml", kGood);
   ASSERT_EQ(run_mfp("generate " + path + " -o " + (dir / "a").string(), dir).code, 0);
   ASSERT_EQ(run_mfp("generate " + path + " -o " + (dir / "b").string(), dir).code, 0);
-  auto slurp = [](const std::filesystem::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
-  };
   EXPECT_EQ(slurp(dir / "a" / "cloud.csv"), slurp(dir / "b" / "cloud.csv"));
 }
 
@@ -108,6 +103,12 @@ std::string with_curves(const std::string& curves, const std::string& loops) {
 }
 
 void PrintTo(const BadCase& bc, std::ostream* os) { *os << bc.name; }
+
+std::string bad_case_name(const ::testing::TestParamInfo<BadCase>& param_info) {
+  std::string n = param_info.param.name;
+  std::replace(n.begin(), n.end(), '-', '_');
+  return n;
+}
 
 class CliBadInput : public ::testing::TestWithParam<BadCase> {};
 
@@ -165,11 +166,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"too-many-points", with_metric("metric: {h: 0.001}\ngenerator: {max_points: 1000}\n"), 7,
                 "generator.max_points", "more than generator.max_points"},
         BadCase{"a-billion-points", with_metric("metric: {h: 3e-5}\n"), 0, "generator.max_points", "about 1"}),
-    [](const ::testing::TestParamInfo<BadCase>& param_info) {
-      std::string n = param_info.param.name;
-      std::replace(n.begin(), n.end(), '-', '_');
-      return n;
-    });
+    bad_case_name);
 
 TEST(Cli, BadFlagsAndMissingFilesExitTwo) {
   const auto dir = test::temp_dir("cli-flags");
@@ -245,11 +242,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"stencil-too-small", solve_case(kGoodProblem, "solver: {stencil_size: 5}\n"), 15, "solver.stencil_size",
                 "must be in"},
         BadCase{"unknown-basis", solve_case(kGoodProblem, "solver: {basis: quartic}\n"), 15, "solver.basis", "unknown basis"}),
-    [](const ::testing::TestParamInfo<BadCase>& param_info) {
-      std::string n = param_info.param.name;
-      std::replace(n.begin(), n.end(), '-', '_');
-      return n;
-    });
+    bad_case_name);
 
 TEST(CliSolve, WritesSolutionColumnsAndErrors) {
   const auto dir = test::temp_dir("cli-solve-good");
@@ -279,12 +272,6 @@ TEST(CliSolve, SameResultsOnOneAndTwoThreads) {
   const std::string path = test::write_file(dir / "case.yaml", solve_case(kGoodProblem));
   ASSERT_EQ(run_mfp("solve " + path + " -o " + (dir / "a").string() + " -j 1", dir).code, 0);
   ASSERT_EQ(run_mfp("solve " + path + " -o " + (dir / "b").string() + " -j 2", dir).code, 0);
-  auto slurp = [](const std::filesystem::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
-  };
   EXPECT_EQ(slurp(dir / "a" / "cloud.csv"), slurp(dir / "b" / "cloud.csv"));
 }
 
