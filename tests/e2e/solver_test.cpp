@@ -9,7 +9,6 @@
 
 #include <cmath>
 #include <fstream>
-#include <regex>
 #include <sstream>
 
 namespace mfp {
@@ -130,10 +129,15 @@ TEST_P(Unresolved, ConvectionDominatedLayersDoNotOscillate) {
   const double eps = GetParam();  // global Peclet |a| L / eps up to 1.4e4
   std::string t = slurp(test::source_path("cases/solver/convection-layer.yaml"));
   const std::string e = std::to_string(eps);
-  t = std::regex_replace(t, std::regex("0\\.01\\)"), e + ")");
-  t = std::regex_replace(t, std::regex("diffusion: 0\\.01"), "diffusion: " + e);
-  t = std::regex_replace(t, std::regex("exp\\(-100\\)"), "exp(-1/" + e + ")");
-  t = std::regex_replace(t, std::regex("  tensor:\\n(    .*\\n){3}"), "  h: 0.05\n");
+  auto replace_all = [&t](const std::string& from, const std::string& to) {
+    for (std::size_t at = t.find(from); at != std::string::npos; at = t.find(from, at + to.size())) t.replace(at, from.size(), to);
+  };
+  replace_all("0.01)", e + ")");
+  replace_all("diffusion: 0.01", "diffusion: " + e);
+  replace_all("exp(-100)", "exp(-1/" + e + ")");
+  // The anisotropic tensor metric becomes a uniform h = 0.05 (a cloud that does not resolve the layers).
+  const std::size_t begin = t.find("  tensor:\n"), end = t.find("problem:");
+  t.replace(begin, end - begin, "  h: 0.05\n");
   const SolveRun r = run_text(t, "unresolved");
   ASSERT_TRUE(r.summary.converged);
   EXPECT_GT(r.summary.max_peclet, 1.0);
