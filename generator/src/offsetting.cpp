@@ -31,8 +31,9 @@ std::size_t offset_boundary(WorkCloud& cloud, const std::vector<std::vector<int>
     const std::size_t n = loop.size();
     for (std::size_t i = 0; i < n; ++i) {
       const int a = loop[i], b = loop[(i + n - 1) % n], c = loop[(i + 1) % n];
-      const Vec2& pa = cloud.pos(a);
-      const Metric2& ma = cloud.metric(a);
+      // Copies: adding nodes below may move the cloud's arrays.
+      const Vec2 pa = cloud.pos(a);
+      const Metric2 ma = cloud.metric(a);
       const Vec2 ac = cloud.pos(c) - pa, ab = cloud.pos(b) - pa;
       const double theta = ma.angle(ac, ab);
       for (double phi : offset_angles(theta)) {
