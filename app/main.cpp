@@ -193,8 +193,8 @@ int run_adapt(const std::string& path, const std::string& out_dir) {
   for (const auto& r : rows)
     std::printf("%6s %10s %12s %12s %12s %12s\n", r[0].c_str(), r[1].c_str(), r[2].substr(0, 10).c_str(),
                 r[3].substr(0, 10).c_str(), r[4].substr(0, 10).c_str(), r[5].substr(0, 6).c_str());
-  std::printf("stopped: %s; rate over the last %zu levels: %.2f (slope of log %s against log points)\n",
-              result.stop_reason.c_str(), std::min<std::size_t>(4, history.size()), fitted_rate(history, 4),
+  std::printf("stopped: %s; rate over the last %zu levels: %.2f (error ~ points^-rate, least squares in log-log of %s)\n",
+              result.stop_reason.c_str(), std::min<std::size_t>(4, history.size()), -fitted_rate(history, 4),
               exact ? "err_max" : "est_max");
   if (result.failed) {
     std::fprintf(stderr, "mfp: %s: %s\n", path.c_str(), result.stop_reason.c_str());

@@ -21,8 +21,8 @@ std::string GeneratorOptions::validate() const {
   else if (max_points < 1) out << "max_points = " << max_points << " must be >= 1";
   else if (!(measure_r > 0.0)) out << "measure_r = " << measure_r << " must be > 0";
   else if (!(smoothing_r > 0.0)) out << "smoothing_r = " << smoothing_r << " must be > 0";
-  else if (!(insertion_stop_fraction > 0.0 && insertion_stop_fraction < 1.0))
-    out << "insertion_stop_fraction = " << insertion_stop_fraction << " must be in (0, 1)";
+  else if (!(insertion_stop_fraction >= 0.0 && insertion_stop_fraction < 1.0))
+    out << "insertion_stop_fraction = " << insertion_stop_fraction << " must be in [0, 1)";
   else if (max_insertion_passes < 1) out << "max_insertion_passes = " << max_insertion_passes << " must be >= 1";
   else if (offset_stop_after < 0) out << "offset_stop_after = " << offset_stop_after << " must be >= 0";
   else if (!(deletion_distance > 0.0 && deletion_distance < 1.0))

@@ -5,6 +5,11 @@
 // from every existing node. Accepted nodes join the search structure at once. Pass 1 visits
 // every interior node, later passes the nodes created by the pass before; insertion stops
 // when a pass adds fewer than stop_fraction of the existing nodes.
+// Reading: the default stop_fraction is 0 (run until a pass adds nothing). The paper's 1%
+// is relative to the whole cloud, so a local gap whose first pass adds fewer nodes than 1%
+// of the cloud is never filled: on an adapted cloud of the peak benchmark (18248 points)
+// it left two empty islands inside the fine cluster. Later passes visit only the nodes
+// made by the pass before, so running on costs about as much as the nodes it inserts.
 // Reading: the distance to existing nodes is the pair distance (see deletion.cpp), and a
 // candidate must also keep metric distance 0.5 from the boundary, the rule of offsetting.
 #include "phases.hpp"
@@ -36,7 +41,7 @@ std::size_t insert_nodes(WorkCloud& cloud, double min_distance, double stop_frac
     }
     inserted += created.size();
     const double existing = static_cast<double>(cloud.alive_interior() + cloud.boundary_count());
-    if (static_cast<double>(created.size()) < stop_fraction * existing) break;
+    if (created.empty() || static_cast<double>(created.size()) < stop_fraction * existing) break;
     visit.swap(created);
   }
   return inserted;

@@ -285,7 +285,7 @@ class CaseReader {
     integer("offset_stop_after", 0, 1000000, o.offset_stop_after);
     real("measure_r", 0.0, 10.0, true, o.measure_r);
     real("smoothing_r", 0.0, 10.0, true, o.smoothing_r);
-    real("insertion_stop_fraction", 0.0, 0.5, true, o.insertion_stop_fraction);
+    real("insertion_stop_fraction", 0.0, 0.5, false, o.insertion_stop_fraction);
   }
 
   std::shared_ptr<Expression> shared_expression(const YAML::Node& n, const std::string& key) {

@@ -31,9 +31,10 @@ struct GeneratorOptions {
   // Connectivity factor r for quality measurement and for smoothing.
   double measure_r = 1.1;   // > 0
   double smoothing_r = 1.25;  // > 0
-  // Node insertion stops when a pass adds fewer than this fraction of the existing nodes.
-  double insertion_stop_fraction = 0.01;  // in (0, 1)
-  int max_insertion_passes = 100;         // >= 1
+  // Node insertion stops when a pass adds fewer than this fraction of the existing nodes
+  // (the paper: 0.01); 0 runs it until a pass adds no node (see insertion.cpp).
+  double insertion_stop_fraction = 0.0;  // in [0, 1)
+  int max_insertion_passes = 1000;       // >= 1
   // An offset line stops after this many consecutive points that fall within 0.5 of an
   // existing node (the line has entered a filled region); 0 walks every line to the
   // boundary, as the paper does.
