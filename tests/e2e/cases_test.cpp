@@ -4,6 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <random>
+
 namespace mfp {
 namespace {
 
@@ -78,6 +81,47 @@ TEST(GeneratorCase, BackgroundMeshDrivesEveryPass) {
   EXPECT_EQ(test::count_outside(r.cloud, domain), 0u);
   // Every node carries the metric of its nearest background node.
   for (std::size_t i = 0; i < r.cloud.size(); ++i) ASSERT_EQ(r.cloud.metric[i], c.metric.field->at(r.cloud.uv[i]));
+}
+
+// Largest metric distance, over random points of the domain, from a point to its nearest
+// node (measured in the metric at the point): a hole in the cloud shows as a large value.
+double largest_hole(const generator::GeneratedCloud& r, const generator::Domain& domain, const core::MetricField& field) {
+  core::Box2 b = domain.bounds();
+  core::PointIndex index(b.inflated(1e-6));
+  for (std::size_t i = 0; i < r.cloud.size(); ++i) index.insert(static_cast<int>(i), r.cloud.uv[i]);
+  std::mt19937 rng(17);
+  std::uniform_real_distribution<double> ux(b.lo.x(), b.hi.x()), uy(b.lo.y(), b.hi.y());
+  double worst = 0.0;
+  for (int k = 0; k < 20000; ++k) {
+    const core::Vec2 p(ux(rng), uy(rng));
+    if (!domain.contains(p)) continue;
+    const core::Metric2 m = field.at(p);
+    double best = INFINITY;
+    for (double radius = 2.0; !std::isfinite(best); radius *= 2.0) {
+      const core::Vec2 half = m.ellipse_half_widths(radius);
+      index.query_box(core::Box2::around(p, half.x(), half.y()),
+                      [&](int, const core::Vec2& q) { best = std::min(best, m.distance(p, q)); });
+    }
+    worst = std::max(worst, best);
+  }
+  return worst;
+}
+
+TEST(GeneratorCase, StronglyGradedCloudsHaveNoHoles) {
+  // A peak-like spacing: 0.0008 at the centre, growing 0.4 per unit distance (ratio ~400).
+  const std::string path = test::write_file(test::temp_dir("holes") / "case.yaml",
+                                            "geometry:\n  curves:\n    - {id: o, type: polyline, points: [[0,0],[1,0],[1,1],[0,1]], "
+                                            "closed: true}\n  loops: [[o]]\ngenerator: {refinements: 3}\n"
+                                            "metric: {h: \"0.0008 + 0.4*sqrt((x-0.43)^2 + (y-0.57)^2)^1.5\"}\n");
+  const io::Case c = io::read_case(path);
+  const generator::Domain domain = generator::Domain::build(c.geometry);
+  const generator::GeneratedCloud r = generator::generate(domain, *c.metric.field, c.generator);
+  EXPECT_GT(r.cloud.size(), 1500u);
+  const double hole = largest_hole(r, domain, *c.metric.field);
+  RecordProperty("largest_hole", std::to_string(hole));
+  EXPECT_LT(hole, 1.2);
+  const double ratio = static_cast<double>(r.summary.final_pass().interior) / r.summary.ideal_count;
+  EXPECT_GT(ratio, 0.8);
 }
 
 TEST(GeneratorCase, SameCaseGivesTheSameCloudBitForBit) {
