@@ -190,9 +190,15 @@ int run_adapt(const std::string& path, const std::string& out_dir) {
     throw l.c.locate(e);
   }
   std::printf("\n%6s %10s %12s %12s %12s %12s\n", "level", "points", "err_max", "err_rms", "est_max", "effectivity");
+  auto cell = [](const std::string& v, const char* format) {
+    if (v.empty()) return std::string("-");
+    char buf[32];
+    std::snprintf(buf, sizeof buf, format, std::stod(v));
+    return std::string(buf);
+  };
   for (const auto& r : rows)
-    std::printf("%6s %10s %12s %12s %12s %12s\n", r[0].c_str(), r[1].c_str(), r[2].substr(0, 10).c_str(),
-                r[3].substr(0, 10).c_str(), r[4].substr(0, 10).c_str(), r[5].substr(0, 6).c_str());
+    std::printf("%6s %10s %12s %12s %12s %12s\n", r[0].c_str(), r[1].c_str(), cell(r[2], "%.3e").c_str(),
+                cell(r[3], "%.3e").c_str(), cell(r[4], "%.3e").c_str(), cell(r[5], "%.2f").c_str());
   std::printf("stopped: %s; rate over the last %zu levels: %.2f (error ~ points^-rate, least squares in log-log of %s)\n",
               result.stop_reason.c_str(), std::min<std::size_t>(4, history.size()), -fitted_rate(history, 4),
               exact ? "err_max" : "est_max");

@@ -277,3 +277,40 @@ TEST(CliSolve, SameResultsOnOneAndTwoThreads) {
 
 }  // namespace
 }  // namespace mfp
+
+namespace mfp {
+namespace {
+
+TEST(CliAdapt, SmallAdaptiveRunWritesLevelsAndAFallingConvergenceTable) {
+  const auto dir = test::temp_dir("cli-adapt");
+  std::string text = slurp(test::source_path("cases/benchmarks/lshape.yaml"));
+  text.replace(text.find("levels: 8"), 9, "levels: 4");
+  const std::string path = test::write_file(dir / "lshape.yaml", text);
+  const CliRun r = run_mfp("adapt " + path + " -o " + (dir / "out").string(), dir);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("stopped: maximum levels"), std::string::npos) << r.out;
+  for (int level = 0; level < 4; ++level) {
+    const auto d = dir / "out" / ("level-0" + std::to_string(level));
+    for (const char* f : {"cloud.csv", "cloud.vtu", "cloud.svg"}) EXPECT_TRUE(std::filesystem::exists(d / f)) << d / f;
+  }
+  std::ifstream csv(dir / "out" / "convergence.csv");
+  std::string header;
+  std::getline(csv, header);
+  EXPECT_EQ(header,
+            "level,points,err_max,err_rms,est_max,effectivity,alpha_1.1,nc_mean,t_generate,t_solve,t_estimate,t_fit,t_total");
+  std::vector<double> points, err;
+  for (std::string line; std::getline(csv, line);) {
+    std::stringstream row(line);
+    std::vector<std::string> f;
+    for (std::string v; std::getline(row, v, ',');) f.push_back(v);
+    ASSERT_EQ(f.size(), 13u) << line;
+    points.push_back(std::stod(f[1]));
+    err.push_back(std::stod(f[2]));
+  }
+  ASSERT_EQ(points.size(), 4u);
+  for (std::size_t k = 1; k < points.size(); ++k) EXPECT_GT(points[k], points[k - 1]);
+  EXPECT_LT(err.back(), 0.5 * err.front());
+}
+
+}  // namespace
+}  // namespace mfp
