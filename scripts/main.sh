@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# The main job of the README: installs what is missing, builds, and runs a shipped case.
+# The main job of the README: installs what is missing, builds, and runs the adaptive loop
+# on the L-shaped benchmark, printing its convergence table.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/build.sh
-./build/app/mfp generate cases/generator/plate-with-holes.yaml -o out/plate-with-holes
+./build/app/mfp adapt cases/benchmarks/lshape.yaml -o out/lshape
