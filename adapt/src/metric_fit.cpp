@@ -99,9 +99,18 @@ std::vector<core::Metric2> fit_metrics(const std::vector<core::Vec2>& x,
                                      nullptr, si);
         }
       }
+      // Bounds keep exp(S) finite (eigenvalues within e^-50 .. e^50): without them a step
+      // of Levenberg-Marquardt can overflow and make the residuals non-finite.
+      for (int k = 0; k < dim; ++k) {
+        problem.SetParameterLowerBound(si, k, -50.0);
+        problem.SetParameterUpperBound(si, k, 50.0);
+      }
       ceres::Solver::Options sopt;
       sopt.linear_solver_type = ceres::DENSE_QR;
       sopt.max_num_iterations = options.max_iterations;
+      sopt.function_tolerance = 1e-12;
+      sopt.gradient_tolerance = 1e-14;
+      sopt.parameter_tolerance = 1e-12;
       sopt.logging_type = ceres::SILENT;
       sopt.num_threads = 1;
       ceres::Solver::Summary s;
