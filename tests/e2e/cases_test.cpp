@@ -10,12 +10,29 @@
 namespace mfp {
 namespace {
 
+struct CaseRun {
+  io::Case c;
+  generator::Domain domain;
+  generator::GeneratedCloud r;
+};
+
+// Reads a case file, validates its geometry and generates its cloud.
+CaseRun run_case(const std::string& path, int refinements = 0) {
+  CaseRun run;
+  run.c = io::read_case(path);
+  if (refinements > 0) run.c.generator.refinements = refinements;
+  run.domain = generator::Domain::build(run.c.geometry);
+  run.r = generator::generate(run.domain, *run.c.metric.field, run.c.generator);
+  return run;
+}
+
 class GeneratorCase : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(GeneratorCase, MeetsTheQualityBarAndTheInvariants) {
-  const io::Case c = io::read_case(test::source_path("cases/generator/" + GetParam() + ".yaml"));
-  const generator::Domain domain = generator::Domain::build(c.geometry);
-  const generator::GeneratedCloud r = generator::generate(domain, *c.metric.field, c.generator);
+  const CaseRun run = run_case(test::source_path("cases/generator/" + GetParam() + ".yaml"));
+  const io::Case& c = run.c;
+  const generator::Domain& domain = run.domain;
+  const generator::GeneratedCloud& r = run.r;
   const generator::QualityStats& q = r.summary.final_pass().quality;
   RecordProperty("points", static_cast<int>(r.cloud.size()));
   EXPECT_GT(q.interior, 300u);
@@ -41,10 +58,9 @@ INSTANTIATE_TEST_SUITE_P(Cases, GeneratorCase,
                                            "fighter", "logo"));
 
 TEST(GeneratorCase, RefinementSequenceConvergesOnTheFighter) {
-  io::Case c = io::read_case(test::source_path("cases/generator/fighter.yaml"));
-  c.generator.refinements = 4;
-  const generator::Domain domain = generator::Domain::build(c.geometry);
-  const generator::GeneratedCloud r = generator::generate(domain, *c.metric.field, c.generator);
+  const CaseRun run = run_case(test::source_path("cases/generator/fighter.yaml"), 4);
+  const generator::Domain& domain = run.domain;
+  const generator::GeneratedCloud& r = run.r;
   ASSERT_EQ(r.summary.passes.size(), 4u);
   // Pass 1 has only the boundary as background; the last passes agree with each other.
   const auto& p3 = r.summary.passes[2].quality;
@@ -69,9 +85,10 @@ TEST(GeneratorCase, BackgroundMeshDrivesEveryPass) {
                                             "geometry:\n  curves:\n    - {id: o, type: polyline, points: [[0,0],[1,0],[1,1],[0,1]], "
                                             "closed: true}\n  loops: [[o]]\nmetric: {background: bg.csv}\n"
                                             "generator: {refinements: 2}\n");
-  const io::Case c = io::read_case(path);
-  const generator::Domain domain = generator::Domain::build(c.geometry);
-  const generator::GeneratedCloud r = generator::generate(domain, *c.metric.field, c.generator);
+  const CaseRun run = run_case(path);
+  const io::Case& c = run.c;
+  const generator::Domain& domain = run.domain;
+  const generator::GeneratedCloud& r = run.r;
   ASSERT_EQ(r.summary.passes.size(), 2u);
   // The given mesh is the background of both passes: they make the same cloud.
   EXPECT_EQ(r.summary.passes[0].interior, r.summary.passes[1].interior);
@@ -113,9 +130,10 @@ TEST(GeneratorCase, StronglyGradedCloudsHaveNoHoles) {
                                             "geometry:\n  curves:\n    - {id: o, type: polyline, points: [[0,0],[1,0],[1,1],[0,1]], "
                                             "closed: true}\n  loops: [[o]]\ngenerator: {refinements: 3}\n"
                                             "metric: {h: \"0.0008 + 0.4*sqrt((x-0.43)^2 + (y-0.57)^2)^1.5\"}\n");
-  const io::Case c = io::read_case(path);
-  const generator::Domain domain = generator::Domain::build(c.geometry);
-  const generator::GeneratedCloud r = generator::generate(domain, *c.metric.field, c.generator);
+  const CaseRun run = run_case(path);
+  const io::Case& c = run.c;
+  const generator::Domain& domain = run.domain;
+  const generator::GeneratedCloud& r = run.r;
   EXPECT_GT(r.cloud.size(), 1500u);
   const double hole = largest_hole(r, domain, *c.metric.field);
   RecordProperty("largest_hole", std::to_string(hole));
