@@ -20,6 +20,8 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <iostream>
 
 namespace {
@@ -209,6 +211,66 @@ int run_adapt(const std::string& path, const std::string& out_dir) {
   return 0;
 }
 
+// mfp compare: the convergence tables of several runs side by side, with fitted rates.
+int run_compare(const std::vector<std::string>& dirs) {
+  struct Run {
+    std::string dir;
+    std::vector<std::pair<double, double>> points_err;
+    bool exact = true;
+  };
+  std::vector<Run> runs;
+  for (const std::string& dir : dirs) {
+    const std::string path = (std::filesystem::path(dir) / "convergence.csv").string();
+    std::ifstream in(path);
+    if (!in) throw InputError({path, 0, 0, ""}, "cannot open the convergence table (run mfp adapt first)");
+    std::string line;
+    std::getline(in, line);
+    if (line.rfind("level,points,err_max,err_rms,est_max", 0) != 0)
+      throw InputError({path, 1, 1, ""}, "not an mfp convergence.csv (unexpected header)");
+    Run run{dir, {}, true};
+    int line_no = 1;
+    while (std::getline(in, line)) {
+      ++line_no;
+      std::vector<std::string> f;
+      std::stringstream row(line);
+      for (std::string v; std::getline(row, v, ',');) f.push_back(v);
+      if (f.size() < 5) throw InputError({path, line_no, 1, ""}, "a row needs at least 5 fields");
+      try {
+        const double points = std::stod(f[1]);
+        const bool has_err = !f[2].empty();
+        run.exact = run.exact && has_err;
+        run.points_err.emplace_back(points, std::stod(has_err ? f[2] : f[4]));
+      } catch (const std::exception&) {
+        throw InputError({path, line_no, 1, ""}, "a field is not a number");
+      }
+    }
+    runs.push_back(std::move(run));
+  }
+  std::size_t rows = 0;
+  std::printf("%6s", "level");
+  for (const Run& r : runs) {
+    std::printf(" | %-26s", std::filesystem::path(r.dir).filename().string().substr(0, 26).c_str());
+    rows = std::max(rows, r.points_err.size());
+  }
+  std::printf("\n%6s", "");
+  for (const Run& r : runs) std::printf(" | %10s %15s", "points", r.exact ? "err_max" : "est_max");
+  std::printf("\n");
+  for (std::size_t k = 0; k < rows; ++k) {
+    std::printf("%6zu", k);
+    for (const Run& r : runs) {
+      if (k < r.points_err.size())
+        std::printf(" | %10.0f %15.3e", r.points_err[k].first, r.points_err[k].second);
+      else
+        std::printf(" | %10s %15s", "", "");
+    }
+    std::printf("\n");
+  }
+  std::printf("%6s", "rate");
+  for (const Run& r : runs) std::printf(" | %26.2f", -fitted_rate(r.points_err, 4));
+  std::printf("\n(rate: error ~ points^-rate, least squares in log-log over the last 4 levels)\n");
+  return 0;
+}
+
 int run_generate(const std::string& path, const std::string& out_dir) {
   Loaded l = load(path);
   const mfp::generator::GeneratedCloud result = generate_cloud(l);
@@ -252,6 +314,9 @@ int main(int argc, char** argv) {
   CLI::App* adapt = app.add_subcommand("adapt", "run the adaptive loop: generate, solve, estimate, fit, regenerate");
   adapt->add_option("case", case_path, "case file (YAML)")->required();
   adapt->add_option("-o,--output", out_dir, "output folder (overrides output.dir)");
+  std::vector<std::string> compare_dirs;
+  CLI::App* compare = app.add_subcommand("compare", "convergence tables of mfp adapt runs side by side, with fitted rates");
+  compare->add_option("dirs", compare_dirs, "output folders of mfp adapt")->required();
   CLI::App* check = app.add_subcommand("check", "validate a case and estimate its point count");
   check->add_option("case", case_path, "case file (YAML)")->required();
 
@@ -272,6 +337,7 @@ int main(int argc, char** argv) {
     if (*gen) return run_generate(case_path, out_dir);
     if (*solve) return run_solve(case_path, out_dir);
     if (*adapt) return run_adapt(case_path, out_dir);
+    if (*compare) return run_compare(compare_dirs);
     if (*check) return run_check(case_path);
   } catch (const InputError& e) {
     std::fprintf(stderr, "mfp: %s\n", e.what());

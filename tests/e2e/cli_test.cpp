@@ -310,6 +310,16 @@ TEST(CliAdapt, SmallAdaptiveRunWritesLevelsAndAFallingConvergenceTable) {
   ASSERT_EQ(points.size(), 4u);
   for (std::size_t k = 1; k < points.size(); ++k) EXPECT_GT(points[k], points[k - 1]);
   EXPECT_LT(err.back(), 0.5 * err.front());
+
+  // mfp compare reads the table back: one row per level and a fitted rate.
+  const CliRun c = run_mfp("compare " + (dir / "out").string() + " " + (dir / "out").string(), dir);
+  ASSERT_EQ(c.code, 0) << c.err;
+  EXPECT_NE(c.out.find("rate"), std::string::npos) << c.out;
+  EXPECT_NE(c.out.find(std::to_string(static_cast<long>(points.back()))), std::string::npos) << c.out;
+  const CliRun missing = run_mfp("compare " + (dir / "nowhere").string(), dir);
+  EXPECT_EQ(missing.code, 2);
+  EXPECT_EQ(std::count(missing.err.begin(), missing.err.end(), '\n'), 1) << missing.err;
+  EXPECT_NE(missing.err.find("convergence.csv"), std::string::npos) << missing.err;
 }
 
 }  // namespace
