@@ -45,46 +45,60 @@ std::vector<int> StencilBuilder::build(int i, int n, const core::Metric2& m) con
   const Vec2 p = cloud_.uv[i];
   const Eigen::Matrix2d L = m.sqrt().matrix();
   const int p_node = cloud_.kind[i] == core::NodeKind::Interior ? -1 : i;
-  const std::size_t want = static_cast<std::size_t>(8 * n);
   struct Candidate {
     double d;
     int id;
     int quadrant;
   };
-  std::vector<Candidate> cand;
   // Quadrant frame: the coordinate axes inside, the tangent and inward normal at the boundary.
   Vec2 axis_a(1.0, 0.0), axis_b(0.0, 1.0);
   if (p_node >= 0 && cloud_.normal[i].squaredNorm() > 0.0) {
     axis_b = -cloud_.normal[i];
     axis_a = Vec2(axis_b.y(), -axis_b.x());
   }
-  // Unit spacing in the metric: a disc of radius R holds about pi R^2 nodes.
-  double radius = std::sqrt(static_cast<double>(want) / std::numbers::pi) + 1.0;
-  for (int attempt = 0; attempt < 12; ++attempt, radius *= 2.0) {
-    cand.clear();
-    const Vec2 half = m.ellipse_half_widths(radius);
-    const double r2 = radius * radius;
-    impl_->index.query_box(core::Box2::around(p, half.x(), half.y()), [&](int j, const Vec2& q) {
-      if (j == i) return;
-      const Vec2 xi = L * (q - p);
-      const double d2 = xi.squaredNorm();
-      if (d2 > r2) return;
-      const Vec2 dq = q - p;
-      cand.push_back({d2, j, (dq.dot(axis_a) >= 0 ? 0 : 1) + (dq.dot(axis_b) >= 0 ? 0 : 2)});
+  std::vector<Candidate> cand, visible;
+  // Collects the `want` nearest candidates and scans them, nearest first, for visible ones;
+  // the scan stops as soon as it holds n - 1 of them and one in every quadrant (the
+  // selection below is then the same as from a longer list). Returns whether it stopped so.
+  auto collect = [&](std::size_t want) {
+    // Unit spacing in the metric: a disc of radius R holds about pi R^2 nodes.
+    double radius = std::sqrt(static_cast<double>(want) / std::numbers::pi) + 1.0;
+    for (int attempt = 0; attempt < 12; ++attempt, radius *= 2.0) {
+      cand.clear();
+      const Vec2 half = m.ellipse_half_widths(radius);
+      const double r2 = radius * radius;
+      impl_->index.query_box(core::Box2::around(p, half.x(), half.y()), [&](int j, const Vec2& q) {
+        if (j == i) return;
+        const Vec2 xi = L * (q - p);
+        const double d2 = xi.squaredNorm();
+        if (d2 > r2) return;
+        const Vec2 dq = q - p;
+        cand.push_back({d2, j, (dq.dot(axis_a) >= 0 ? 0 : 1) + (dq.dot(axis_b) >= 0 ? 0 : 2)});
+      });
+      if (cand.size() >= want || cand.size() + 1 >= cloud_.size()) break;
+    }
+    std::sort(cand.begin(), cand.end(), [](const Candidate& a, const Candidate& b) {
+      return a.d < b.d || (a.d == b.d && a.id < b.id);
     });
-    if (cand.size() >= want || cand.size() + 1 >= cloud_.size()) break;
-  }
-  std::sort(cand.begin(), cand.end(), [](const Candidate& a, const Candidate& b) {
-    return a.d < b.d || (a.d == b.d && a.id < b.id);
-  });
-  // Visible candidates, nearest first, up to 3n.
-  std::vector<Candidate> visible;
-  visible.reserve(want);
-  for (const Candidate& c : cand) {
-    if (visible.size() >= want) break;
-    const int q_node = cloud_.kind[c.id] == core::NodeKind::Interior ? -1 : c.id;
-    if (!impl_->segments.crosses(p, cloud_.uv[c.id], p_node, q_node)) visible.push_back(c);
-  }
+    if (cand.size() > want) cand.resize(want);
+    visible.clear();
+    bool seen[4] = {false, false, false, false};
+    int quadrants_seen = 0;
+    for (const Candidate& c : cand) {
+      if (quadrants_seen == 4 && static_cast<int>(visible.size()) >= n - 1) return true;
+      const int q_node = cloud_.kind[c.id] == core::NodeKind::Interior ? -1 : c.id;
+      if (impl_->segments.crosses(p, cloud_.uv[c.id], p_node, q_node)) continue;
+      visible.push_back(c);
+      if (!seen[c.quadrant]) {
+        seen[c.quadrant] = true;
+        ++quadrants_seen;
+      }
+    }
+    return quadrants_seen == 4 && static_cast<int>(visible.size()) >= n - 1;
+  };
+  // The 3n nearest suffice for most nodes; the 8n nearest where a quadrant is still empty
+  // (at the boundary, and next to abrupt changes of spacing).
+  if (!collect(static_cast<std::size_t>(3 * n))) collect(static_cast<std::size_t>(8 * n));
   std::vector<int> stencil{i};
   std::vector<char> taken(visible.size(), 0);
   for (int quadrant = 0; quadrant < 4 && static_cast<int>(stencil.size()) < n; ++quadrant) {
