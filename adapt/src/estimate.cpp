@@ -2,14 +2,13 @@
 
 #include "mfp/adapt/metric_ops.hpp"
 #include "mfp/solver/shape_functions.hpp"
-#include "mfp/solver/stencil.hpp"
 
 #include <cmath>
 
 namespace mfp::adapt {
 
-std::vector<Eigen::Matrix2d> recover_hessians(const core::PointCloud& cloud, const std::vector<double>& u, int stencil_size) {
-  const solver::StencilBuilder builder(cloud);
+std::vector<Eigen::Matrix2d> recover_hessians(const core::PointCloud& cloud, const solver::StencilBuilder& builder,
+                                              const std::vector<double>& u, int stencil_size) {
   const int n = static_cast<int>(cloud.size());
   std::vector<Eigen::Matrix2d> out(n, Eigen::Matrix2d::Zero());
 #pragma omp parallel for schedule(dynamic, 256)
@@ -35,9 +34,9 @@ std::vector<Eigen::Matrix2d> recover_hessians(const core::PointCloud& cloud, con
 }
 
 std::vector<std::vector<std::pair<int, double>>> directional_errors(const core::PointCloud& cloud,
+                                                                    const solver::StencilBuilder& builder,
                                                                     const std::vector<Eigen::Matrix2d>& hessians,
                                                                     bool anisotropic, int stencil_size) {
-  const solver::StencilBuilder builder(cloud);
   const int n = static_cast<int>(cloud.size());
   double scale = 0.0;
   for (const auto& h : hessians) scale = std::max(scale, h.norm());

@@ -4,6 +4,7 @@
 #include "mfp/adapt/metric_ops.hpp"
 #include "mfp/core/error.hpp"
 #include "mfp/core/timer.hpp"
+#include "mfp/solver/stencil.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -116,8 +117,9 @@ AdaptResult run_adaptive(const AdaptInputs& in, const std::function<void(const L
     std::vector<core::Metric2> next;
     if (!last && !reached && o.mode == Mode::Adaptive) {
       const std::vector<double>& values = o.estimator == Estimator::Exact && exact_known ? r.exact : r.uh_cubic;
-      const auto hessians = recover_hessians(r.cloud, values);
-      const auto edges = directional_errors(r.cloud, hessians, o.anisotropic);
+      const solver::StencilBuilder stencils(r.cloud);
+      const auto hessians = recover_hessians(r.cloud, stencils, values);
+      const auto edges = directional_errors(r.cloud, stencils, hessians, o.anisotropic);
       r.t_estimate = clock.seconds();
       clock.restart();
       // Targets of O(1): divide by the median directional error.

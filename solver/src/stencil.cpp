@@ -35,11 +35,11 @@ std::vector<core::BoundarySegment> segments_of(const core::PointCloud& c) {
 }  // namespace
 
 StencilBuilder::StencilBuilder(const core::PointCloud& cloud)
-    : cloud_(cloud), impl_(new Impl(bounds_of(cloud), segments_of(cloud))) {
+    : cloud_(cloud), impl_(std::make_unique<Impl>(bounds_of(cloud), segments_of(cloud))) {
   for (std::size_t i = 0; i < cloud.size(); ++i) impl_->index.insert(static_cast<int>(i), cloud.uv[i]);
 }
 
-StencilBuilder::~StencilBuilder() { delete impl_; }
+StencilBuilder::~StencilBuilder() = default;
 
 std::vector<int> StencilBuilder::build(int i, int n, const core::Metric2& m) const {
   const Vec2 p = cloud_.uv[i];

@@ -26,6 +26,12 @@ CaseRun run_case(const std::string& path, int refinements = 0) {
   return run;
 }
 
+// A case on the unit square; `rest` holds the other sections.
+std::string unit_square_case(const std::string& rest) {
+  return "geometry:\n  curves:\n    - {id: o, type: polyline, points: [[0,0],[1,0],[1,1],[0,1]], closed: true}\n"
+         "  loops: [[o]]\n" + rest;
+}
+
 class GeneratorCase : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(GeneratorCase, MeetsTheQualityBarAndTheInvariants) {
@@ -82,9 +88,7 @@ TEST(GeneratorCase, BackgroundMeshDrivesEveryPass) {
     }
   test::write_file(dir / "bg.csv", csv);
   const std::string path = test::write_file(dir / "case.yaml",
-                                            "geometry:\n  curves:\n    - {id: o, type: polyline, points: [[0,0],[1,0],[1,1],[0,1]], "
-                                            "closed: true}\n  loops: [[o]]\nmetric: {background: bg.csv}\n"
-                                            "generator: {refinements: 2}\n");
+                                            unit_square_case("metric: {background: bg.csv}\ngenerator: {refinements: 2}\n"));
   const CaseRun run = run_case(path);
   const io::Case& c = run.c;
   const generator::Domain& domain = run.domain;
@@ -127,9 +131,8 @@ double largest_hole(const generator::GeneratedCloud& r, const generator::Domain&
 TEST(GeneratorCase, StronglyGradedCloudsHaveNoHoles) {
   // A peak-like spacing: 0.0008 at the centre, growing 0.4 per unit distance (ratio ~400).
   const std::string path = test::write_file(test::temp_dir("holes") / "case.yaml",
-                                            "geometry:\n  curves:\n    - {id: o, type: polyline, points: [[0,0],[1,0],[1,1],[0,1]], "
-                                            "closed: true}\n  loops: [[o]]\ngenerator: {refinements: 3}\n"
-                                            "metric: {h: \"0.0008 + 0.4*sqrt((x-0.43)^2 + (y-0.57)^2)^1.5\"}\n");
+                                            unit_square_case("generator: {refinements: 3}\n"
+                                                             "metric: {h: \"0.0008 + 0.4*sqrt((x-0.43)^2 + (y-0.57)^2)^1.5\"}\n"));
   const CaseRun run = run_case(path);
   const io::Case& c = run.c;
   const generator::Domain& domain = run.domain;

@@ -8,6 +8,7 @@
 #pragma once
 
 #include "mfp/core/point_cloud.hpp"
+#include "mfp/solver/stencil.hpp"
 
 #include <Eigen/Core>
 
@@ -15,12 +16,14 @@
 
 namespace mfp::adapt {
 
-std::vector<Eigen::Matrix2d> recover_hessians(const core::PointCloud& cloud, const std::vector<double>& u,
-                                              int stencil_size = 20);
+// `stencils` is a StencilBuilder over `cloud` (built once, shared by both calls).
+std::vector<Eigen::Matrix2d> recover_hessians(const core::PointCloud& cloud, const solver::StencilBuilder& stencils,
+                                              const std::vector<double>& u, int stencil_size = 20);
 
 // For each node, its stencil neighbours (12 nearest, the node excluded) and the directional
 // error estimate along each edge.
 std::vector<std::vector<std::pair<int, double>>> directional_errors(const core::PointCloud& cloud,
+                                                                    const solver::StencilBuilder& stencils,
                                                                     const std::vector<Eigen::Matrix2d>& hessians,
                                                                     bool anisotropic, int stencil_size = 12);
 

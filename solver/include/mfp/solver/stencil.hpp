@@ -9,6 +9,7 @@
 
 #include "mfp/core/point_cloud.hpp"
 
+#include <memory>
 #include <vector>
 
 namespace mfp::solver {
@@ -30,7 +31,7 @@ class StencilBuilder {
  private:
   struct Impl;
   const core::PointCloud& cloud_;
-  Impl* impl_;
+  std::unique_ptr<Impl> impl_;
 };
 
 }  // namespace mfp::solver
