@@ -17,6 +17,7 @@
 
 #include <omp.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -35,12 +36,34 @@ struct Loaded {
 
 Loaded load(const std::string& path) {
   mfp::io::Case c = mfp::io::read_case(path);
+  if (c.model) return {std::move(c), {}};
   mfp::generator::Domain d = mfp::generator::Domain::build(c.geometry);
   return {std::move(c), std::move(d)};
 }
 
+int run_check_model(const Loaded& l, const std::string& path) {
+  try {
+    double ideal = 0.0;
+    for (const auto& patch : l.c.model->patches) {
+      const auto gs = mfp::generator::generation_surface(patch);
+      const auto domain = mfp::generator::Domain::build(patch.trim);
+      ideal += mfp::generator::estimate_ideal_count(domain, mfp::generator::SurfaceMetricField(gs, l.c.metric3));
+    }
+    std::printf("check: %s is valid: %zu patches, model size %.6g; about %.0f points (integral of sqrt(det M))\n", path.c_str(),
+                l.c.model->patches.size(), mfp::generator::model_size(*l.c.model), ideal);
+    if (ideal > static_cast<double>(l.c.generator.max_points))
+      throw InputError(l.c.ref("generator.max_points"),
+                       "the metric asks for about " + std::to_string(std::llround(ideal)) +
+                           " points, more than generator.max_points = " + std::to_string(l.c.generator.max_points));
+  } catch (const InputError& e) {
+    throw l.c.locate(e);
+  }
+  return 0;
+}
+
 int run_check(const std::string& path) {
   Loaded l = load(path);
+  if (l.c.model) return run_check_model(l, path);
   try {
     const double ideal = mfp::generator::estimate_ideal_count(l.domain, *l.c.metric.field);
     std::printf("check: %s is valid: %zu curves, %zu loops, %zu cracks, area %.6g; about %.0f points (integral of sqrt(det M))\n",
@@ -271,20 +294,101 @@ int run_compare(const std::vector<std::string>& dirs) {
   return 0;
 }
 
+// One generated case, written to its folder: what `generate` prints and `bench` tabulates.
+struct Generated {
+  std::string brief;  // the generator's one-line report
+  std::size_t points = 0, patches = 1;
+  mfp::generator::QualityStats quality;
+  double seconds = 0.0;
+};
+
+Generated generate_and_write(const Loaded& l, const std::string& dir) {
+  Generated g;
+  mfp::io::OutputSet out(dir);
+  if (l.c.model) {
+    mfp::generator::GeneratedModel result;
+    try {
+      result = mfp::generator::generate_model(*l.c.model, l.c.metric3, l.c.generator);
+    } catch (const InputError& e) {
+      throw l.c.locate(e);
+    }
+    out.add("cloud.csv", mfp::io::cloud_csv(result.cloud, result.quality));
+    out.add("cloud.vtu", mfp::io::cloud_vtu(result.cloud, result.quality));
+    out.add("cloud.svg", mfp::io::cloud_svg(result.cloud, result.quality, mfp::io::model_segments(result),
+                                            l.c.name + ": " + std::to_string(result.cloud.size()) + " points, " +
+                                                std::to_string(result.patches.size()) + " patches"));
+    out.add("summary.json", mfp::io::model_summary_json(result, l.c.name).dump(2) + "\n");
+    for (const auto& p : result.patches)
+      spdlog::info("patch {}: {} nodes ({} interior), alpha_1.1 {:.3f}, NC in [2,6] {:.1f}%, {:.2f} s", p.id, p.nodes, p.interior,
+                   p.quality.alpha_r, 100.0 * p.quality.fraction_nc_2_6, p.seconds);
+    g = {result.summary.brief_report(), result.cloud.size(), result.patches.size(), result.summary.final_pass().quality,
+         result.summary.seconds};
+  } else {
+    const mfp::generator::GeneratedCloud result = generate_cloud(l);
+    out.add("cloud.csv", mfp::io::cloud_csv(result.cloud, result.quality));
+    out.add("cloud.vtu", mfp::io::cloud_vtu(result.cloud, result.quality));
+    out.add("cloud.svg", mfp::io::cloud_svg(result.cloud, result.quality, result.boundary,
+                                            l.c.name + ": " + std::to_string(result.cloud.size()) + " points"));
+    out.add("summary.json", mfp::io::generator_summary_json(result, l.c.name).dump(2) + "\n");
+    g = {result.summary.brief_report(), result.cloud.size(), 1, result.summary.final_pass().quality, result.summary.seconds};
+  }
+  out.commit();
+  spdlog::info("wrote {}/cloud.csv, cloud.vtu, cloud.svg, summary.json", dir);
+  return g;
+}
+
 int run_generate(const std::string& path, const std::string& out_dir) {
   Loaded l = load(path);
-  const mfp::generator::GeneratedCloud result = generate_cloud(l);
   const std::string dir = out_dir.empty() ? l.c.output_dir : out_dir;
-  mfp::io::OutputSet out(dir);
-  out.add("cloud.csv", mfp::io::cloud_csv(result.cloud, result.quality));
-  out.add("cloud.vtu", mfp::io::cloud_vtu(result.cloud, result.quality));
-  out.add("cloud.svg", mfp::io::cloud_svg(result.cloud, result.quality, result.boundary,
-                                          l.c.name + ": " + std::to_string(result.cloud.size()) + " points"));
-  out.add("summary.json", mfp::io::generator_summary_json(result, l.c.name).dump(2) + "\n");
-  out.commit();
-  std::printf("%s\n", result.summary.brief_report().c_str());
-  spdlog::info("wrote {}/cloud.csv, cloud.vtu, cloud.svg, summary.json", dir);
+  const Generated g = generate_and_write(l, dir);
+  std::printf("%s\n", g.brief.c_str());
   return 0;
+}
+
+// The case files named on the command line: files as given, folders by their *.yaml
+// entries in name order.
+std::vector<std::string> case_files(const std::vector<std::string>& paths) {
+  std::vector<std::string> out;
+  for (const std::string& p : paths) {
+    std::error_code ec;
+    if (std::filesystem::is_directory(p, ec)) {
+      std::vector<std::string> found;
+      for (const auto& e : std::filesystem::directory_iterator(p, ec))
+        if (e.path().extension() == ".yaml") found.push_back(e.path().string());
+      std::sort(found.begin(), found.end());
+      if (found.empty()) throw InputError({p, 0, 0, "bench"}, "the folder holds no case files (*.yaml)");
+      out.insert(out.end(), found.begin(), found.end());
+    } else if (std::filesystem::exists(p, ec)) {
+      out.push_back(p);
+    } else {
+      throw InputError({p, 0, 0, "bench"}, "no such case file or folder");
+    }
+  }
+  return out;
+}
+
+// The paper's Table 2 for every case: nodes, alpha_1.1, mean NC_1.1, % of interior nodes
+// with alpha >= 0.6 and with NC_1.1 in [2, 6], generation time.
+int run_bench(const std::vector<std::string>& paths, const std::string& out_dir) {
+  const std::vector<std::string> files = case_files(paths);
+  const std::string root = out_dir.empty() ? std::string("out/bench") : out_dir;
+  std::printf("%-14s %7s %8s %9s %11s %13s %18s %9s\n", "case", "patches", "nodes", "alpha_1.1", "mean NC_1.1", "alpha>=0.6 [%]",
+              "NC_1.1 in [2,6] [%]", "time [s]");
+  int failures = 0;
+  for (const std::string& f : files) {
+    try {
+      Loaded l = load(f);
+      const Generated g = generate_and_write(l, (std::filesystem::path(root) / l.c.name).string());
+      std::printf("%-14s %7zu %8zu %9.3f %11.2f %13.1f %18.1f %9.2f\n", l.c.name.c_str(), g.patches, g.points, g.quality.alpha_r,
+                  g.quality.nc_mean, 100.0 * g.quality.fraction_alpha_06, 100.0 * g.quality.fraction_nc_2_6, g.seconds);
+      std::fflush(stdout);
+    } catch (const InputError& e) {
+      std::fprintf(stderr, "mfp: %s\n", e.what());
+      ++failures;
+    }
+  }
+  std::printf("(interior nodes; measured with r = 1.1 in each case's metric; clouds in %s/<case>/)\n", root.c_str());
+  return failures > 0 ? 2 : 0;
 }
 
 }  // namespace
@@ -317,6 +421,10 @@ int main(int argc, char** argv) {
   std::vector<std::string> compare_dirs;
   CLI::App* compare = app.add_subcommand("compare", "convergence tables of mfp adapt runs side by side, with fitted rates");
   compare->add_option("dirs", compare_dirs, "output folders of mfp adapt")->required();
+  std::vector<std::string> bench_paths;
+  CLI::App* bench = app.add_subcommand("bench", "generate every case of the given folders or files and print the paper's Table 2");
+  bench->add_option("cases", bench_paths, "case files or folders of case files")->required();
+  bench->add_option("-o,--output", out_dir, "output folder (default out/bench); each case goes to a subfolder");
   CLI::App* check = app.add_subcommand("check", "validate a case and estimate its point count");
   check->add_option("case", case_path, "case file (YAML)")->required();
 
@@ -339,6 +447,7 @@ int main(int argc, char** argv) {
     if (*adapt) return run_adapt(case_path, out_dir);
     if (*compare) return run_compare(compare_dirs);
     if (*check) return run_check(case_path);
+    if (*bench) return run_bench(bench_paths, out_dir);
   } catch (const InputError& e) {
     std::fprintf(stderr, "mfp: %s\n", e.what());
     return 2;

@@ -1,5 +1,7 @@
 add_library(mfp_generator
+  src/geometry/bspline_basis.cpp
   src/geometry/nurbs_curve.cpp
+  src/geometry/surface.cpp
   src/geometry/domain.cpp
   src/boundary.cpp
   src/work_cloud.cpp
@@ -8,7 +10,8 @@ add_library(mfp_generator
   src/insertion.cpp
   src/smoothing.cpp
   src/connectivity.cpp
-  src/generator.cpp)
+  src/generator.cpp
+  src/surface_model.cpp)
 target_include_directories(mfp_generator PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                          PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(mfp_generator PUBLIC mfp_core)

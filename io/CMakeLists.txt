@@ -2,6 +2,7 @@ find_package(nlohmann_json REQUIRED)
 add_library(mfp_io
   src/case_reader.cpp
   src/expression.cpp
+  src/geometry_reader.cpp
   src/metric_spec.cpp
   src/problem_spec.cpp
   src/writers.cpp

@@ -7,12 +7,14 @@
 #include <Eigen/Eigenvalues>
 
 #include <cmath>
+#include <sstream>
 
 namespace mfp::core {
 
 namespace {
+template <class Point>
 struct PointsAdaptor {
-  const std::vector<Vec2>* points;
+  const std::vector<Point>* points;
   std::size_t kdtree_get_point_count() const { return points->size(); }
   double kdtree_get_pt(std::size_t i, std::size_t dim) const { return (*points)[i][static_cast<int>(dim)]; }
   template <class Box>
@@ -20,13 +22,14 @@ struct PointsAdaptor {
     return false;
   }
 };
-using KdTree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, PointsAdaptor>,
-                                                   PointsAdaptor, 2, std::size_t>;
+template <class Point, int Dim>
+using KdTree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, PointsAdaptor<Point>>,
+                                                   PointsAdaptor<Point>, Dim, std::size_t>;
 }  // namespace
 
 struct BackgroundMesh::Tree {
-  PointsAdaptor adaptor;
-  KdTree index;
+  PointsAdaptor<Vec2> adaptor;
+  KdTree<Vec2, 2> index;
   explicit Tree(const std::vector<Vec2>* pts)
       : adaptor{pts}, index(2, adaptor, nanoflann::KDTreeSingleIndexAdaptorParams(10)) {
     index.buildIndex();
@@ -61,6 +64,46 @@ void BackgroundMesh::nearest_k(const Vec2& uv, std::size_t k, std::vector<std::s
   const std::size_t found = tree_->index.knnSearch(query, k, index.data(), dist2.data());
   index.resize(found);
   dist2.resize(found);
+}
+
+struct BackgroundMesh3::Tree {
+  PointsAdaptor<Vec3> adaptor;
+  KdTree<Vec3, 3> index;
+  explicit Tree(const std::vector<Vec3>* pts)
+      : adaptor{pts}, index(3, adaptor, nanoflann::KDTreeSingleIndexAdaptorParams(10)) {
+    index.buildIndex();
+  }
+};
+
+BackgroundMesh3::BackgroundMesh3(std::vector<Vec3> points, std::vector<Matrix3> metrics)
+    : points_(std::move(points)), metrics_(std::move(metrics)) {
+  MFP_CHECK(!points_.empty(), "a background mesh needs at least one node");
+  MFP_CHECK(points_.size() == metrics_.size(), "one metric per background node");
+  tree_ = std::make_unique<Tree>(&points_);
+}
+
+BackgroundMesh3::~BackgroundMesh3() = default;
+
+std::size_t BackgroundMesh3::nearest(const Vec3& x) const {
+  std::size_t index = 0;
+  double dist2 = 0.0;
+  const double query[3] = {x.x(), x.y(), x.z()};
+  tree_->index.knnSearch(query, 1, &index, &dist2);
+  return index;
+}
+
+Matrix3 BackgroundMesh3::at(const Vec3& x) const { return metrics_[nearest(x)]; }
+
+std::string why_not_spd3(const Matrix3& m) {
+  if (!m.allFinite()) return "the 3D metric has a non-finite component";
+  if ((m - m.transpose()).cwiseAbs().maxCoeff() > 1e-12 * m.cwiseAbs().maxCoeff()) return "the 3D metric is not symmetric";
+  const Eigen::SelfAdjointEigenSolver<Matrix3> es(m, Eigen::EigenvaluesOnly);
+  if (!(es.eigenvalues()(0) > 0.0)) {
+    std::ostringstream out;
+    out << "the 3D metric is not positive definite (smallest eigenvalue " << es.eigenvalues()(0) << ")";
+    return out.str();
+  }
+  return {};
 }
 
 Eigen::Matrix2d log_spd(const Metric2& m) {

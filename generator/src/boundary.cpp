@@ -75,7 +75,18 @@ struct Node {
 
 }  // namespace
 
-BoundaryNodes discretize_boundary(const Domain& domain, const core::MetricField& field) {
+std::vector<double> cut_by_metric_length(const NurbsCurve& c, const core::MetricField& field, int min_segments,
+                                         const core::SourceRef& where, const std::string& name) {
+  const MetricLengthTable table(c, field);
+  const double total = table.total();
+  if (!std::isfinite(total)) throw core::InputError(where, "the metric length of curve '" + name + "' is not finite");
+  const long n = std::max<long>(min_segments, std::lround(total));
+  std::vector<double> t;
+  for (long k = 1; k < n; ++k) t.push_back(table.parameter_at(total * static_cast<double>(k) / static_cast<double>(n)));
+  return t;
+}
+
+BoundaryNodes discretize_boundary(const Domain& domain, const core::MetricField& field, const FixedCuts* fixed) {
   const Geometry& g = domain.geometry();
   BoundaryNodes out;
   out.cloud.curve_names.reserve(g.curves.size());
@@ -88,13 +99,10 @@ BoundaryNodes discretize_boundary(const Domain& domain, const core::MetricField&
   std::map<std::pair<int, int>, Cut> cuts;
   auto cut_piece = [&](const PieceUse& u, int min_segments) {
     const NurbsCurve& c = domain.curve_of(u);
-    const MetricLengthTable table(c, field);
-    const double total = table.total();
-    if (!std::isfinite(total))
-      throw core::InputError(g.curves[u.curve].where, "the metric length of curve '" + g.curves[u.curve].id + "' is not finite");
-    const long n = std::max<long>(min_segments, std::lround(total));
     Cut cut;
-    for (long k = 1; k < n; ++k) cut.t.push_back(table.parameter_at(total * static_cast<double>(k) / static_cast<double>(n)));
+    const auto given = fixed != nullptr ? fixed->find({u.curve, u.piece}) : FixedCuts::const_iterator();
+    if (fixed != nullptr && given != fixed->end()) cut.t = given->second;
+    else cut.t = cut_by_metric_length(c, field, min_segments, g.curves[u.curve].where, g.curves[u.curve].id);
     BoundaryNodes::PieceCut pc{u.curve, u.piece, {c.t_min()}};
     pc.t.insert(pc.t.end(), cut.t.begin(), cut.t.end());
     pc.t.push_back(c.t_max());

@@ -101,41 +101,32 @@ double estimate_ideal_count(const Domain& domain, const core::MetricField& field
   return total;
 }
 
-namespace {
+namespace detail {
 
-struct PassResult {
-  core::PointCloud cloud;
-  std::vector<core::BoundarySegment> boundary;
-  NodeQuality quality;
-  GeneratorPass pass;
-};
-
-PassResult run_pass(const Domain& domain, const core::MetricField& field, const GeneratorOptions& options) {
+PassResult fill_domain(BoundaryNodes boundary, const core::Box2& domain_bounds, double domain_size,
+                       const core::MetricField& field, const GeneratorOptions& options) {
   PassResult out;
   GeneratorPass& pass = out.pass;
   Stopwatch clock;
-  BoundaryNodes boundary = discretize_boundary(domain, field);
-  pass.times.add("boundary", clock.seconds());
   pass.control = boundary.cloud.count(core::NodeKind::Control);
   pass.boundary = boundary.cloud.count(core::NodeKind::Boundary);
 
-  const core::Box2 bounds = domain.bounds().inflated(1e-3 * domain.size());
+  const core::Box2 bounds = domain_bounds.inflated(1e-3 * domain_size);
   const std::size_t max_nodes = 4 * options.max_points + boundary.cloud.size() + 1000;
-  detail::WorkCloud work(boundary, field, bounds, max_nodes);
+  WorkCloud work(boundary, field, bounds, max_nodes);
 
-  clock.restart();
-  pass.offset_created = detail::offset_boundary(work, boundary.loops, options.offset_stop_after, options.insertion_distance);
+  pass.offset_created = offset_boundary(work, boundary.loops, options.offset_stop_after, options.insertion_distance);
   pass.times.add("offsetting", clock.seconds());
   clock.restart();
-  pass.deleted = detail::delete_close_nodes(work, options.deletion_distance);
+  pass.deleted = delete_close_nodes(work, options.deletion_distance);
   pass.times.add("deletion", clock.seconds());
   clock.restart();
-  pass.inserted = detail::insert_nodes(work, options.insertion_distance, options.insertion_stop_fraction, options.max_insertion_passes,
-                                       pass.insertion_passes);
+  pass.inserted = insert_nodes(work, options.insertion_distance, options.insertion_stop_fraction, options.max_insertion_passes,
+                               pass.insertion_passes);
   work.compact_in_space_order();
   pass.times.add("insertion", clock.seconds());
   clock.restart();
-  pass.smoothing_moves = detail::smooth_points(work, options.smoothing_r, options.smoothing_sweeps, options.deletion_distance);
+  pass.smoothing_moves = smooth_points(work, options.smoothing_r, options.smoothing_sweeps, options.deletion_distance);
   pass.times.add("smoothing", clock.seconds());
 
   clock.restart();
@@ -145,6 +136,21 @@ PassResult run_pass(const Domain& domain, const core::MetricField& field, const 
   pass.quality = summarize_quality(out.cloud, out.quality);
   pass.times.add("quality", clock.seconds());
   out.boundary = std::move(boundary.segments);
+  return out;
+}
+
+}  // namespace detail
+
+namespace {
+
+using detail::PassResult;
+
+PassResult run_pass(const Domain& domain, const core::MetricField& field, const GeneratorOptions& options) {
+  Stopwatch clock;
+  BoundaryNodes boundary = discretize_boundary(domain, field);
+  const double boundary_seconds = clock.seconds();
+  PassResult out = detail::fill_domain(std::move(boundary), domain.bounds(), domain.size(), field, options);
+  out.pass.times.phases.insert(out.pass.times.phases.begin(), {"boundary", boundary_seconds});
   return out;
 }
 

@@ -1,6 +1,7 @@
 // The generator's phases, one file each (see generator.hpp for the map to the paper).
 #pragma once
 
+#include "mfp/generator/generator.hpp"
 #include "work_cloud.hpp"
 
 #include <cmath>
@@ -34,5 +35,17 @@ struct LocalQuality {
   int nc = 0;
 };
 LocalQuality local_quality(const WorkCloud& cloud, const Vec2& p, const Metric2& m, double r, int self);
+
+// Offsetting, deletion, insertion, smoothing and quality on discretised boundary nodes
+// (generator.cpp): the part of a pass after the boundary, shared by flat domains and
+// surface patches.
+struct PassResult {
+  core::PointCloud cloud;
+  std::vector<core::BoundarySegment> boundary;
+  NodeQuality quality;
+  GeneratorPass pass;
+};
+PassResult fill_domain(BoundaryNodes boundary, const core::Box2& domain_bounds, double domain_size,
+                       const core::MetricField& field, const GeneratorOptions& options);
 
 }  // namespace mfp::generator::detail

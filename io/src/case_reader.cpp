@@ -4,6 +4,7 @@
 
 #include "mfp/io/expression.hpp"
 #include "mfp/io/metric_spec.hpp"
+#include "geometry_reader.hpp"
 #include "yaml_util.hpp"
 
 #include <cmath>
@@ -56,8 +57,17 @@ class CaseReader {
     note(root, "");
     case_.name = root["name"] ? yaml_.string(root["name"], "name") : std::filesystem::path(case_.file).stem().string();
     read_geometry(yaml_.require(root, "", "geometry"));
-    read_metric(yaml_.require(root, "", "metric"));
+    if (case_.model) read_metric3(yaml_.require(root, "", "metric"));
+    else read_metric(yaml_.require(root, "", "metric"));
     if (root["generator"]) read_generator(root["generator"]);
+    if (case_.model) {
+      for (const char* k : {"problem", "adapt"})
+        if (root[k])
+          yaml_.fail(root[k], k, std::string(k) + ": the solver and the adaptive loop run on flat domains; this case's geometry is a surface model");
+      if (case_.generator.refinements > 1)
+        yaml_.fail(root["generator"]["refinements"], "generator.refinements",
+                   "refinements > 1 (the paper's background sequence) is for flat domains; a surface model is generated in one pass");
+    }
     if (root["problem"]) read_problem(root["problem"]);
     if (root["solver"]) read_solver(root["solver"]);
     if (root["adapt"]) read_adapt(root["adapt"]);
@@ -74,124 +84,15 @@ class CaseReader {
   void note(const YAML::Node& n, const std::string& key) { case_.keys[key] = yaml_.ref(n, key); }
 
   void read_geometry(const YAML::Node& g) {
-    yaml_.expect_map(g, "geometry", {"curves", "loops", "cracks"});
     note(g, "geometry");
     case_.geometry.where = yaml_.ref(g, "geometry");
-    const YAML::Node curves = yaml_.require(g, "geometry", "curves");
-    yaml_.expect_sequence(curves, "geometry.curves");
-    for (std::size_t i = 0; i < curves.size(); ++i) read_curve(curves[i], YamlReader::index("geometry.curves", i));
-    const YAML::Node loops = yaml_.require(g, "geometry", "loops");
-    yaml_.expect_sequence(loops, "geometry.loops");
-    if (loops.size() == 0) yaml_.fail(loops, "geometry.loops", "at least one loop (the outer boundary) is required");
-    for (std::size_t i = 0; i < loops.size(); ++i) {
-      const std::string key = YamlReader::index("geometry.loops", i);
-      yaml_.expect_sequence(loops[i], key);
-      if (loops[i].size() == 0) yaml_.fail(loops[i], key, "a loop needs at least one curve");
-      std::vector<CurveUse> loop;
-      for (std::size_t j = 0; j < loops[i].size(); ++j) loop.push_back(curve_use(loops[i][j], YamlReader::index(key, j)));
-      case_.geometry.loops.push_back(std::move(loop));
-      case_.geometry.loop_refs.push_back(yaml_.ref(loops[i], key));
+    if (g.IsMap() && (g["surfaces"] || g["patches"])) {
+      yaml_.expect_map(g, "geometry", {"surfaces", "patches"});
+      case_.model = detail::read_model(yaml_, g);
+      return;
     }
-    if (g["cracks"]) {
-      const YAML::Node cracks = g["cracks"];
-      yaml_.expect_sequence(cracks, "geometry.cracks");
-      for (std::size_t j = 0; j < cracks.size(); ++j)
-        case_.geometry.cracks.push_back(curve_use(cracks[j], YamlReader::index("geometry.cracks", j)));
-    }
-  }
-
-  CurveUse curve_use(const YAML::Node& n, const std::string& key) {
-    std::string id = yaml_.string(n, key);
-    CurveUse u;
-    u.where = yaml_.ref(n, key);
-    if (!id.empty() && id[0] == '-') {
-      u.reversed = true;
-      id = id.substr(1);
-    }
-    u.curve = case_.geometry.find_curve(id);
-    if (u.curve < 0) yaml_.fail(n, key, "no curve has the id '" + id + "'");
-    return u;
-  }
-
-  void read_curve(const YAML::Node& n, const std::string& key) {
-    if (!n.IsMap()) yaml_.fail(n, key, "expected a curve {id: ..., type: ...}");
-    const std::string type = yaml_.string(yaml_.require(n, key, "type"), key + ".type");
-    Curve c;
-    c.where = yaml_.ref(n, key);
-    c.id = yaml_.string(yaml_.require(n, key, "id"), key + ".id");
-    if (c.id.empty() || c.id[0] == '-') yaml_.fail(n["id"], key + ".id", "a curve id must not be empty or start with '-'");
-    if (case_.geometry.find_curve(c.id) >= 0) yaml_.fail(n["id"], key + ".id", "the curve id '" + c.id + "' is used twice");
-    auto positive = [&](const char* k) {
-      const double v = yaml_.number(yaml_.require(n, key, k), key + "." + k);
-      if (!(v > 0.0)) yaml_.fail(n[k], key + "." + k, std::string(k) + " must be > 0");
-      return v;
-    };
-    try {
-      if (type == "polyline") {
-        yaml_.expect_map(n, key, {"id", "type", "points", "closed"});
-        auto pts = yaml_.vec2_list(yaml_.require(n, key, "points"), key + ".points");
-        const bool closed = n["closed"] ? yaml_.boolean(n["closed"], key + ".closed") : false;
-        if (pts.size() < 2) yaml_.fail(n["points"], key + ".points", "a polyline needs at least 2 points");
-        if (closed) pts.push_back(pts.front());
-        for (std::size_t i = 0; i + 1 < pts.size(); ++i) {
-          if (pts[i] == pts[i + 1])
-            yaml_.fail(n["points"], key + ".points", "zero-length curve: points " + std::to_string(i) + " and " +
-                                                         std::to_string((i + 1) % (closed ? pts.size() - 1 : pts.size())) + " coincide");
-          c.pieces.push_back(NurbsCurve::line(pts[i], pts[i + 1]));
-        }
-      } else if (type == "line") {
-        yaml_.expect_map(n, key, {"id", "type", "from", "to"});
-        const Vec2 a = yaml_.vec2(yaml_.require(n, key, "from"), key + ".from");
-        const Vec2 b = yaml_.vec2(yaml_.require(n, key, "to"), key + ".to");
-        if (a == b) yaml_.fail(n, key, "zero-length curve: from and to coincide");
-        c.pieces.push_back(NurbsCurve::line(a, b));
-      } else if (type == "circle") {
-        yaml_.expect_map(n, key, {"id", "type", "center", "radius"});
-        const Vec2 center = yaml_.vec2(yaml_.require(n, key, "center"), key + ".center");
-        c.pieces.push_back(NurbsCurve::circle(center, positive("radius")));
-      } else if (type == "arc") {
-        yaml_.expect_map(n, key, {"id", "type", "center", "radius", "start_angle", "end_angle"});
-        const Vec2 center = yaml_.vec2(yaml_.require(n, key, "center"), key + ".center");
-        const double r = positive("radius");
-        const double a0 = yaml_.number(yaml_.require(n, key, "start_angle"), key + ".start_angle");
-        const double a1 = yaml_.number(yaml_.require(n, key, "end_angle"), key + ".end_angle");
-        if (!(a1 > a0) || a1 - a0 > 360.0)
-          yaml_.fail(n["end_angle"], key + ".end_angle", "end_angle must be greater than start_angle, by at most 360 degrees");
-        c.pieces.push_back(NurbsCurve::arc(center, r, a0 * std::numbers::pi / 180.0, a1 * std::numbers::pi / 180.0));
-      } else if (type == "nurbs") {
-        yaml_.expect_map(n, key, {"id", "type", "degree", "points", "weights", "knots"});
-        const long long degree = yaml_.integer(yaml_.require(n, key, "degree"), key + ".degree");
-        if (degree < 1 || degree > 20) yaml_.fail(n["degree"], key + ".degree", "degree must be in [1, 20]");
-        const int p = static_cast<int>(degree);
-        auto pts = yaml_.vec2_list(yaml_.require(n, key, "points"), key + ".points");
-        std::vector<double> w = n["weights"] ? yaml_.number_list(n["weights"], key + ".weights")
-                                             : std::vector<double>(pts.size(), 1.0);
-        std::vector<double> knots;
-        if (n["knots"]) {
-          knots = yaml_.number_list(n["knots"], key + ".knots");
-        } else {
-          // Clamped uniform knots.
-          const int inner = static_cast<int>(pts.size()) - p - 1;
-          for (int i = 0; i <= p; ++i) knots.push_back(0.0);
-          for (int i = 1; i <= inner; ++i) knots.push_back(static_cast<double>(i) / (inner + 1));
-          for (int i = 0; i <= p; ++i) knots.push_back(1.0);
-        }
-        const std::string why = NurbsCurve::check(p, pts, w, knots);
-        if (!why.empty()) {
-          const char* k = why.find("weight") != std::string::npos ? "weights"
-                          : why.find("knot") != std::string::npos  ? "knots"
-                          : why.find("point") != std::string::npos ? "points"
-                                                                   : "degree";
-          yaml_.fail(n[k] ? n[k] : n, key + "." + k, "inconsistent NURBS: " + why);
-        }
-        c.pieces.push_back(NurbsCurve(p, pts, w, knots));
-      } else {
-        yaml_.fail(n["type"], key + ".type", "unknown curve type '" + type + "'; one of polyline, line, circle, arc, nurbs");
-      }
-    } catch (const std::invalid_argument& e) {
-      yaml_.fail(n, key, e.what());
-    }
-    case_.geometry.curves.push_back(std::move(c));
+    yaml_.expect_map(g, "geometry", {"curves", "loops", "cracks"});
+    detail::read_trim(yaml_, g, "geometry", case_.geometry, nullptr, false);
   }
 
   Expression expression(const YAML::Node& n, const std::string& key) {
@@ -242,6 +143,62 @@ class CaseReader {
       if (p.is_relative()) p = std::filesystem::path(case_.file).parent_path() / p;
       try {
         spec.field = read_background_csv(p.string(), "metric.background");
+      } catch (const InputError& e) {
+        if (e.where().line == 0) throw InputError(yaml_.ref(m["background"], "metric.background"), e.message() + " (" + p.string() + ")");
+        throw;
+      }
+    }
+  }
+
+  Expression expression3(const YAML::Node& n, const std::string& key) {
+    note(n, key);
+    return Expression(yaml_.expression_text(n, key), {"x", "y", "z"}, yaml_.ref(n, key));
+  }
+
+  // The metric of a surface model, in 3D: h(x, y, z), a tensor of six components, or a 3D
+  // background point mesh.
+  void read_metric3(const YAML::Node& m) {
+    yaml_.expect_map(m, "metric", {"h", "spacing", "tensor", "background"});
+    note(m, "metric");
+    if (m.size() != 1) yaml_.fail(m, "metric", "give exactly one of h, tensor, background (got " + std::to_string(m.size()) + ")");
+    case_.metric.where = yaml_.ref(m, "metric");
+    if (m["spacing"])
+      yaml_.fail(m["spacing"], "metric.spacing", "spacing is for flat domains; on a surface model give h or a 3D tensor (m11 .. m33) of x, y, z");
+    if (m["h"]) {
+      case_.metric.form = MetricSpec::Form::Isotropic;
+      Expression h = expression3(m["h"], "metric.h");
+      if (h.is_constant() && !(h(0, 0, 0) > 0.0)) yaml_.fail(m["h"], "metric.h", "h must be > 0 (got " + h.text() + ")");
+      case_.metric3 = AnalyticMetricField3::isotropic(std::move(h));
+    } else if (m["tensor"]) {
+      const YAML::Node t = m["tensor"];
+      yaml_.expect_map(t, "metric.tensor", {"m11", "m12", "m13", "m22", "m23", "m33"});
+      case_.metric.form = MetricSpec::Form::Tensor;
+      std::vector<Expression> e;
+      for (const char* k : {"m11", "m12", "m13", "m22", "m23", "m33"}) {
+        const std::string key = std::string("metric.tensor.") + k;
+        const bool diagonal = k[1] == k[2];
+        if (t[k]) e.push_back(expression3(t[k], key));
+        else if (diagonal) yaml_.require(t, "metric.tensor", k);
+        else e.emplace_back("0", std::vector<std::string>{"x", "y", "z"}, yaml_.ref(t, key));
+      }
+      bool constant = true;
+      for (const auto& x : e) constant = constant && x.is_constant();
+      if (constant) {
+        core::Matrix3 mm;
+        mm << e[0](0, 0, 0), e[1](0, 0, 0), e[2](0, 0, 0), e[1](0, 0, 0), e[3](0, 0, 0), e[4](0, 0, 0), e[2](0, 0, 0),
+            e[4](0, 0, 0), e[5](0, 0, 0);
+        const std::string why = core::why_not_spd3(mm);
+        if (!why.empty()) yaml_.fail(t, "metric.tensor", why);
+      }
+      case_.metric3 = AnalyticMetricField3::tensor(std::move(e));
+    } else {
+      case_.metric.form = MetricSpec::Form::Background;
+      const std::string rel = yaml_.string(m["background"], "metric.background");
+      note(m["background"], "metric.background");
+      std::filesystem::path p(rel);
+      if (p.is_relative()) p = std::filesystem::path(case_.file).parent_path() / p;
+      try {
+        case_.metric3 = read_background3_csv(p.string(), "metric.background");
       } catch (const InputError& e) {
         if (e.where().line == 0) throw InputError(yaml_.ref(m["background"], "metric.background"), e.message() + " (" + p.string() + ")");
         throw;

@@ -56,7 +56,7 @@ std::string format_double(double v) {
 std::string cloud_csv(const core::PointCloud& c, const generator::NodeQuality& q, const NodeColumns& extra) {
   std::string out = "id,kind,x,y,z,pu,pv,m11,m12,m22,curve,nx,ny,alpha,nc";
   for (const auto& [name, values] : extra) out += "," + name;
-  out += '\n';
+  out += ",patch\n";
   out.reserve(c.size() * 160);
   for (std::size_t i = 0; i < c.size(); ++i) {
     const auto& m = c.metric[i];
@@ -81,6 +81,8 @@ std::string cloud_csv(const core::PointCloud& c, const generator::NodeQuality& q
       out += ',';
       out += format_double((*values)[i]);
     }
+    out += ',';
+    if (!c.patch.empty()) out += c.patch_names[c.patch[i]];
     out += '\n';
   }
   return out;
@@ -112,6 +114,11 @@ std::string cloud_vtu(const core::PointCloud& c, const generator::NodeQuality& q
   out << "</DataArray>\n<DataArray type=\"Int32\" Name=\"NC\" format=\"ascii\">\n";
   for (std::size_t i = 0; i < n; ++i) out << q.nc[i] << '\n';
   out << "</DataArray>\n";
+  if (!c.patch.empty()) {
+    out << "<DataArray type=\"Int32\" Name=\"patch\" format=\"ascii\">\n";
+    for (std::size_t i = 0; i < n; ++i) out << c.patch[i] << '\n';
+    out << "</DataArray>\n";
+  }
   for (const auto& [name, values] : extra) {
     out << "<DataArray type=\"Float64\" Name=\"" << name << "\" format=\"ascii\">\n";
     for (std::size_t i = 0; i < n; ++i) out << format_double((*values)[i]) << '\n';
@@ -136,8 +143,24 @@ std::string alpha_colour(double a) {
 
 std::string cloud_svg(const core::PointCloud& c, const generator::NodeQuality& q,
                       const std::vector<core::BoundarySegment>& boundary, const std::string& title) {
+  // A flat cloud is drawn in its plane; a surface cloud in an orthographic view from the
+  // direction (azimuth 35 degrees, elevation 25 degrees), nodes painted far to near.
+  bool flat = true;
+  for (const auto& p : c.xyz) flat = flat && p.z() == 0.0;
+  const double az = 35.0 * 3.14159265358979323846 / 180.0, el = 25.0 * 3.14159265358979323846 / 180.0;
+  const core::Vec3 eye(std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), std::sin(el));
+  const core::Vec3 right = core::Vec3::UnitZ().cross(eye).normalized();
+  const core::Vec3 up = eye.cross(right);
+  const core::Vec3 toward = eye;
+  std::vector<core::Vec2> view(c.size());
+  for (std::size_t i = 0; i < c.size(); ++i)
+    view[i] = flat ? core::Vec2(c.xyz[i].x(), c.xyz[i].y()) : core::Vec2(c.xyz[i].dot(right), c.xyz[i].dot(up));
+  std::vector<std::size_t> order(c.size());
+  for (std::size_t i = 0; i < c.size(); ++i) order[i] = i;
+  if (!flat)
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return c.xyz[a].dot(toward) < c.xyz[b].dot(toward); });
   core::Box2 box;
-  for (const auto& p : c.xyz) box.extend(core::Vec2(p.x(), p.y()));
+  for (const auto& p : view) box.extend(p);
   const double width = 900.0, margin = 20.0;
   const double extent = std::max(box.size().x(), box.size().y() * 1e-9);
   const double scale = (width - 2 * margin) / std::max(extent, 1e-300);
@@ -154,14 +177,14 @@ std::string cloud_svg(const core::PointCloud& c, const generator::NodeQuality& q
       << "<text x=\"" << margin << "\" y=\"16\" font-family=\"sans-serif\" font-size=\"13\">" << title << "</text>\n"
       << "<g stroke=\"#222\" stroke-width=\"1\" fill=\"none\">\n";
   for (const auto& s : boundary) {
-    const auto& a = c.xyz[s.node0];
-    const auto& b = c.xyz[s.node1];
+    const auto& a = view[s.node0];
+    const auto& b = view[s.node1];
     out << "<line x1=\"" << X(a.x()) << "\" y1=\"" << Y(a.y()) << "\" x2=\"" << X(b.x()) << "\" y2=\"" << Y(b.y()) << "\"/>\n";
   }
   out << "</g>\n<g stroke=\"none\">\n";
-  for (std::size_t i = 0; i < c.size(); ++i) {
+  for (std::size_t i : order) {
     const std::string colour = c.kind[i] == core::NodeKind::Interior ? alpha_colour(q.alpha[i]) : std::string("#1f3b99");
-    out << "<circle cx=\"" << X(c.xyz[i].x()) << "\" cy=\"" << Y(c.xyz[i].y()) << "\" r=\"" << radius << "\" fill=\"" << colour << "\"/>\n";
+    out << "<circle cx=\"" << X(view[i].x()) << "\" cy=\"" << Y(view[i].y()) << "\" r=\"" << radius << "\" fill=\"" << colour << "\"/>\n";
   }
   out << "</g>\n</svg>\n";
   return out.str();
@@ -212,6 +235,33 @@ nlohmann::json generator_summary_json(const generator::GeneratedCloud& r, const 
   }
   j["passes"] = passes;
   return j;
+}
+
+nlohmann::json model_summary_json(const generator::GeneratedModel& m, const std::string& case_name) {
+  generator::GeneratedCloud as_cloud;
+  as_cloud.cloud = m.cloud;
+  as_cloud.quality = m.quality;
+  as_cloud.summary = m.summary;
+  nlohmann::json j = generator_summary_json(as_cloud, case_name);
+  nlohmann::json patches = nlohmann::json::array();
+  for (const auto& p : m.patches) {
+    nlohmann::json pj;
+    pj["id"] = p.id;
+    pj["nodes"] = p.nodes;
+    pj["interior"] = p.interior;
+    pj["quality"] = quality_json(p.quality);
+    pj["seconds"] = p.seconds;
+    patches.push_back(pj);
+  }
+  j["patches"] = patches;
+  return j;
+}
+
+std::vector<core::BoundarySegment> model_segments(const generator::GeneratedModel& m) {
+  std::vector<core::BoundarySegment> out;
+  out.reserve(m.edges3d.size());
+  for (const auto& e : m.edges3d) out.push_back({e[0], e[1], m.cloud.uv[e[0]], m.cloud.uv[e[1]]});
+  return out;
 }
 
 nlohmann::json solve_summary_json(const solver::SolveSummary& s, const solver::ErrorNorms* errors) {

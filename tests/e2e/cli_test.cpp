@@ -254,7 +254,7 @@ TEST(CliSolve, WritesSolutionColumnsAndErrors) {
   std::ifstream csv(dir / "out" / "cloud.csv");
   std::string header;
   std::getline(csv, header);
-  EXPECT_EQ(header, "id,kind,x,y,z,pu,pv,m11,m12,m22,curve,nx,ny,alpha,nc,uh,uexact,err");
+  EXPECT_EQ(header, "id,kind,x,y,z,pu,pv,m11,m12,m22,curve,nx,ny,alpha,nc,uh,uexact,err,patch");
 }
 
 TEST(CliSolve, NumericalFailureExitsThreeAndWritesNothing) {

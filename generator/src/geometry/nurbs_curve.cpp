@@ -1,5 +1,7 @@
 #include "mfp/generator/geometry/nurbs_curve.hpp"
 
+#include "geometry/bspline_basis.hpp"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -19,30 +21,13 @@ std::string NurbsCurve::check(int degree, const std::vector<Vec2>& points, const
     out << "a degree-" << degree << " curve needs at least " << degree + 1 << " points (got " << n << ")";
   } else if (weights.size() != n) {
     out << "needs one weight per point (" << n << " points, " << weights.size() << " weights)";
-  } else if (knots.size() != n + degree + 1) {
-    out << "needs points + degree + 1 = " << n + degree + 1 << " knots (got " << knots.size() << ")";
   } else {
     for (std::size_t i = 0; i < n && out.tellp() == 0; ++i) {
       if (!std::isfinite(points[i].x()) || !std::isfinite(points[i].y())) out << "point " << i << " is not finite";
       else if (!(weights[i] > 0.0) || !std::isfinite(weights[i]))
         out << "weight " << i << " must be finite and > 0 (got " << weights[i] << ")";
     }
-    for (std::size_t i = 0; i + 1 < knots.size() && out.tellp() == 0; ++i) {
-      if (!std::isfinite(knots[i]) || !std::isfinite(knots[i + 1])) out << "knot " << i << " is not finite";
-      else if (knots[i + 1] < knots[i]) out << "knots must be non-decreasing (knot " << i + 1 << " < knot " << i << ")";
-    }
-    if (out.tellp() == 0) {
-      if (!(knots[n] > knots[degree])) out << "the curve's parameter range [knot p, knot n] is empty";
-      // Inside the parameter range a knot may repeat at most `degree` times (continuity).
-      const double t0 = knots[degree], t1 = knots[n];
-      for (std::size_t i = 0; i < knots.size() && out.tellp() == 0;) {
-        std::size_t j = i;
-        while (j < knots.size() && knots[j] == knots[i]) ++j;
-        if (knots[i] > t0 && knots[i] < t1 && j - i > static_cast<std::size_t>(degree))
-          out << "inner knot " << knots[i] << " repeats " << j - i << " times, more than the degree " << degree;
-        i = j;
-      }
-    }
+    if (out.tellp() == 0) out << detail::check_knots(degree, n, knots);
   }
   return out.str();
 }
@@ -103,20 +88,7 @@ std::vector<double> NurbsCurve::breaks() const {
 }
 
 int NurbsCurve::find_span(double t) const {
-  const int n = static_cast<int>(points_.size());
-  if (t >= knots_[n]) {
-    // The last non-empty span.
-    int k = n - 1;
-    while (k > degree_ && knots_[k] == knots_[k + 1]) --k;
-    return k;
-  }
-  if (t <= knots_[degree_]) {
-    int k = degree_;
-    while (k < n - 1 && knots_[k] == knots_[k + 1]) ++k;
-    return k;
-  }
-  const auto it = std::upper_bound(knots_.begin() + degree_, knots_.begin() + n + 1, t);
-  return static_cast<int>(it - knots_.begin()) - 1;
+  return detail::find_span(knots_, static_cast<int>(points_.size()), degree_, t);
 }
 
 void NurbsCurve::evaluate(double t, Vec2& c, Vec2& d1, Vec2* d2) const {
@@ -125,55 +97,8 @@ void NurbsCurve::evaluate(double t, Vec2& c, Vec2& d1, Vec2* d2) const {
   const int span = find_span(t);
   constexpr int kMaxOrder = 3;  // value, first, second derivative
   const int nd = std::min(2, p);
-  // A2.3: ders[k][j] = k-th derivative of N_{span-p+j, p}.
-  std::vector<double> left(p + 1), right(p + 1);
-  std::vector<std::vector<double>> ndu(p + 1, std::vector<double>(p + 1));
-  ndu[0][0] = 1.0;
-  for (int j = 1; j <= p; ++j) {
-    left[j] = t - knots_[span + 1 - j];
-    right[j] = knots_[span + j] - t;
-    double saved = 0.0;
-    for (int r = 0; r < j; ++r) {
-      ndu[j][r] = right[r + 1] + left[j - r];
-      const double temp = ndu[r][j - 1] / ndu[j][r];
-      ndu[r][j] = saved + right[r + 1] * temp;
-      saved = left[j - r] * temp;
-    }
-    ndu[j][j] = saved;
-  }
-  std::array<std::vector<double>, kMaxOrder> ders;
-  for (auto& d : ders) d.assign(p + 1, 0.0);
-  for (int j = 0; j <= p; ++j) ders[0][j] = ndu[j][p];
-  std::vector<std::vector<double>> a(2, std::vector<double>(p + 1));
-  for (int r = 0; r <= p; ++r) {
-    int s1 = 0, s2 = 1;
-    a[0][0] = 1.0;
-    for (int k = 1; k <= nd; ++k) {
-      double d = 0.0;
-      const int rk = r - k, pk = p - k;
-      if (r >= k) {
-        a[s2][0] = a[s1][0] / ndu[pk + 1][rk];
-        d = a[s2][0] * ndu[rk][pk];
-      }
-      const int j1 = rk >= -1 ? 1 : -rk;
-      const int j2 = (r - 1 <= pk) ? k - 1 : p - r;
-      for (int j = j1; j <= j2; ++j) {
-        a[s2][j] = (a[s1][j] - a[s1][j - 1]) / ndu[pk + 1][rk + j];
-        d += a[s2][j] * ndu[rk + j][pk];
-      }
-      if (r <= pk) {
-        a[s2][k] = -a[s1][k - 1] / ndu[pk + 1][r];
-        d += a[s2][k] * ndu[r][pk];
-      }
-      ders[k][r] = d;
-      std::swap(s1, s2);
-    }
-  }
-  for (int k = 1; k <= nd; ++k) {
-    double factor = p;
-    for (int i = 1; i < k; ++i) factor *= (p - i);
-    for (int j = 0; j <= p; ++j) ders[k][j] *= factor;
-  }
+  std::vector<std::vector<double>> ders;
+  detail::basis_derivatives(knots_, span, p, t, nd, ders);
   // Homogeneous sums A^(k) = sum N^(k) w P, w^(k) = sum N^(k) w.
   std::array<Vec2, kMaxOrder> A{Vec2::Zero(), Vec2::Zero(), Vec2::Zero()};
   std::array<double, kMaxOrder> W{0.0, 0.0, 0.0};

@@ -29,9 +29,9 @@ TEST(Writers, CloudCsvHasTheDocumentedColumns) {
   std::getline(in, header);
   std::getline(in, row0);
   std::getline(in, row1);
-  EXPECT_EQ(header, "id,kind,x,y,z,pu,pv,m11,m12,m22,curve,nx,ny,alpha,nc");
-  EXPECT_EQ(row0, "0,control,0.5,0.25,0,0.5,0.25,4,0,4,outer,0,-1,0.01,0");
-  EXPECT_EQ(row1, "1,interior,0.1,0.2,0,0.1,0.2,100,1,100,,0,0,0.9,4");
+  EXPECT_EQ(header, "id,kind,x,y,z,pu,pv,m11,m12,m22,curve,nx,ny,alpha,nc,patch");
+  EXPECT_EQ(row0, "0,control,0.5,0.25,0,0.5,0.25,4,0,4,outer,0,-1,0.01,0,");
+  EXPECT_EQ(row1, "1,interior,0.1,0.2,0,0.1,0.2,100,1,100,,0,0,0.9,4,");
 }
 
 TEST(Writers, OutputSetWritesNothingUntilCommitted) {

@@ -9,6 +9,7 @@
 #include "mfp/core/types.hpp"
 
 #include <memory>
+#include <string>
 #include <vector>
 
 namespace mfp::core {
@@ -67,6 +68,45 @@ class SmoothBackgroundMesh final : public MetricField {
   std::vector<Eigen::Matrix2d> logs_;
   std::size_t k_;
 };
+
+// 3D metric fields, for surfaces (ALGORITHM.md section 1: the surface metric is
+// M = J^T M3D J). A 3D metric is a symmetric positive definite 3x3 matrix of x, y, z.
+using Matrix3 = Eigen::Matrix3d;
+
+class MetricField3 {
+ public:
+  virtual ~MetricField3() = default;
+  virtual Matrix3 at(const Vec3& x) const = 0;
+};
+
+class UniformMetricField3 final : public MetricField3 {
+ public:
+  explicit UniformMetricField3(const Matrix3& m) : m_(m) {}
+  Matrix3 at(const Vec3&) const override { return m_; }
+
+ private:
+  Matrix3 m_;
+};
+
+// Nearest-node field over a 3D background point mesh (Euclidean distance in space).
+class BackgroundMesh3 final : public MetricField3 {
+ public:
+  BackgroundMesh3(std::vector<Vec3> points, std::vector<Matrix3> metrics);
+  ~BackgroundMesh3() override;
+  BackgroundMesh3(const BackgroundMesh3&) = delete;
+  BackgroundMesh3& operator=(const BackgroundMesh3&) = delete;
+  Matrix3 at(const Vec3& x) const override;
+  std::size_t nearest(const Vec3& x) const;
+
+ private:
+  struct Tree;
+  std::vector<Vec3> points_;
+  std::vector<Matrix3> metrics_;
+  std::unique_ptr<Tree> tree_;
+};
+
+// Empty when m is finite, symmetric and positive definite; otherwise why not.
+std::string why_not_spd3(const Matrix3& m);
 
 // log and exp of SPD / symmetric 2x2 matrices.
 Eigen::Matrix2d log_spd(const Metric2& m);

@@ -25,6 +25,9 @@ struct PointCloud {
   std::vector<Vec2> normal;      // outward unit normal in parametric space, zero for interior
   std::vector<Metric2> metric;   // metric at the node, in parametric space
   std::vector<std::string> curve_names;
+  // On surface models: the patch of each node (index into patch_names); empty for a flat domain.
+  std::vector<int> patch;
+  std::vector<std::string> patch_names;
   // The discretised boundary: segments between node ids, domain on the left.
   std::vector<std::array<int, 2>> segments;
 

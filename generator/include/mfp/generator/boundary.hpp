@@ -12,6 +12,9 @@
 #include "mfp/core/segment_index.hpp"
 #include "mfp/generator/geometry/geometry.hpp"
 
+#include <map>
+#include <string>
+#include <utility>
 #include <vector>
 
 namespace mfp::generator {
@@ -46,7 +49,16 @@ struct BoundaryNodes {
   std::vector<PieceCut> cuts;
 };
 
+// Node parameters fixed in advance for some pieces: (curve, piece) -> the interior node
+// parameters, increasing (a model edge discretised on another patch, or a seam).
+using FixedCuts = std::map<std::pair<int, int>, std::vector<double>>;
+
+// Interior node parameters of a piece cut into max(min_segments, round(metric length))
+// segments of equal metric length.
+std::vector<double> cut_by_metric_length(const NurbsCurve& curve, const core::MetricField& field, int min_segments,
+                                         const core::SourceRef& where, const std::string& name);
+
 // Discretises every loop and crack of the domain in the given metric field.
-BoundaryNodes discretize_boundary(const Domain& domain, const core::MetricField& field);
+BoundaryNodes discretize_boundary(const Domain& domain, const core::MetricField& field, const FixedCuts* fixed = nullptr);
 
 }  // namespace mfp::generator

@@ -9,6 +9,7 @@
 #include "mfp/core/point_cloud.hpp"
 #include "mfp/generator/generator.hpp"
 #include "mfp/generator/geometry/geometry.hpp"
+#include "mfp/generator/surface_model.hpp"
 #include "mfp/io/expression.hpp"
 #include "mfp/solver/problem.hpp"
 
@@ -47,8 +48,10 @@ struct ProblemSpec {
 struct Case {
   std::string file;  // as given on the command line
   std::string name;
-  generator::Geometry geometry;
-  MetricSpec metric;
+  generator::Geometry geometry;              // a flat domain (empty when `model` is set)
+  std::optional<generator::SurfaceModel> model;  // geometry: {surfaces:, patches:}
+  MetricSpec metric;                         // flat domains
+  std::shared_ptr<const core::MetricField3> metric3;  // surface models: the metric in 3D
   generator::GeneratorOptions generator;
   std::optional<ProblemSpec> problem;
   solver::SolverOptions solver;

@@ -8,6 +8,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace mfp::io {
 
@@ -27,6 +28,22 @@ class AnalyticMetricField final : public core::MetricField {
   Expression e0_;
   std::optional<Expression> e1_, e2_;
 };
+
+// A 3D metric of x, y, z for surface models: h (isotropic, M = I / h^2) or the six
+// components m11, m12, m13, m22, m23, m33; every evaluation is checked (finite, SPD).
+class AnalyticMetricField3 final : public core::MetricField3 {
+ public:
+  static std::unique_ptr<AnalyticMetricField3> isotropic(Expression h);
+  static std::unique_ptr<AnalyticMetricField3> tensor(std::vector<Expression> components);
+  core::Matrix3 at(const core::Vec3& x) const override;
+
+ private:
+  explicit AnalyticMetricField3(std::vector<Expression> e) : e_(std::move(e)) {}
+  std::vector<Expression> e_;
+};
+
+// Reads a CSV with the header x,y,z,m11,m12,m13,m22,m23,m33 (a 3D background mesh).
+std::unique_ptr<core::BackgroundMesh3> read_background3_csv(const std::string& path, const std::string& key);
 
 // Reads a CSV with the header x,y,m11,m12,m22 (any column order, more columns allowed).
 // Errors name the CSV file, its line and `key`.

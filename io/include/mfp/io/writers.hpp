@@ -6,6 +6,7 @@
 #include "mfp/core/point_cloud.hpp"
 #include "mfp/core/segment_index.hpp"
 #include "mfp/generator/generator.hpp"
+#include "mfp/generator/surface_model.hpp"
 #include "mfp/solver/solver.hpp"
 
 #include <nlohmann/json.hpp>
@@ -41,7 +42,8 @@ std::string format_double(double v);
 // Extra per-node columns (name, values), appended after the standard ones.
 using NodeColumns = std::vector<std::pair<std::string, const std::vector<double>*>>;
 
-// cloud.csv: id,kind,x,y,z,pu,pv,m11,m12,m22,curve,nx,ny,alpha,nc then the extra columns.
+// cloud.csv: id,kind,x,y,z,pu,pv,m11,m12,m22,curve,nx,ny,alpha,nc, the extra columns, then
+// patch (the patch id on surface models, empty on a flat domain).
 std::string cloud_csv(const core::PointCloud& cloud, const generator::NodeQuality& quality,
                       const NodeColumns& extra = {});
 // VTK XML unstructured grid of vertex cells with point data kind, metric, alpha, NC and the
@@ -53,6 +55,10 @@ std::string cloud_svg(const core::PointCloud& cloud, const generator::NodeQualit
                       const std::vector<core::BoundarySegment>& boundary, const std::string& title);
 // summary.json of a generator run.
 nlohmann::json generator_summary_json(const generator::GeneratedCloud& result, const std::string& case_name);
+// summary.json of a surface model (the generator summary plus one entry per patch).
+nlohmann::json model_summary_json(const generator::GeneratedModel& m, const std::string& case_name);
+// The model's boundary segments (global ids) as drawable segments.
+std::vector<core::BoundarySegment> model_segments(const generator::GeneratedModel& m);
 // The solve part of summary.json; errors only when an exact solution is known.
 nlohmann::json solve_summary_json(const solver::SolveSummary& s, const solver::ErrorNorms* errors);
 
