@@ -43,6 +43,7 @@ Loaded load(const std::string& path) {
 
 int run_check_model(const Loaded& l, const std::string& path) {
   try {
+    mfp::generator::validate_model(*l.c.model);
     double ideal = 0.0;
     for (const auto& patch : l.c.model->patches) {
       const auto gs = mfp::generator::generation_surface(patch);

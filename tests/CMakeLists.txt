@@ -22,7 +22,8 @@ mfp_test(generator_test
   unit/generator/domain_test.cpp
   unit/generator/boundary_test.cpp
   unit/generator/phases_test.cpp
-  unit/generator/connectivity_test.cpp)
+  unit/generator/connectivity_test.cpp
+  unit/generator/surface_test.cpp)
 
 mfp_test(io_test
   unit/io/expression_test.cpp
@@ -32,7 +33,8 @@ mfp_test(io_test
 mfp_test(e2e_test
   e2e/cases_test.cpp
   e2e/cli_test.cpp
-  e2e/solver_test.cpp)
+  e2e/solver_test.cpp
+  e2e/surface_cases_test.cpp)
 target_link_libraries(e2e_test PRIVATE mfp_solver)
 add_dependencies(e2e_test mfp)
 

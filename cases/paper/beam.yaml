@@ -9,8 +9,8 @@ geometry:
     - {id: flange_right, type: plane, origin: [0, 0, 0], u_axis: [1, 0, 0], v_axis: [0, 4, 0]}
     - {id: web, type: plane, origin: [0, 0, -1.2], u_axis: [0, 0, 1.2], v_axis: [0, 4, 0]}
   patches:
-    - {id: left, surface: flange_left, sides: {u_max: junction, v_min: left_end, v_max: left_far}}
-    - {id: right, surface: flange_right, sides: {u_min: junction, v_min: right_end, v_max: right_far}}
+    - {id: left, surface: flange_left, sides: {u_max: junction}}
+    - {id: right, surface: flange_right, sides: {u_min: junction}}
     - id: web
       surface: web
       sides: {u_max: junction}

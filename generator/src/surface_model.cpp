@@ -218,6 +218,39 @@ void check_patch(const Patch& patch, const Surface& gs, double size) {
 
 }  // namespace
 
+void validate_model(const SurfaceModel& model) {
+  const double size = model_size(model);
+  if (!(size > 0.0) || !std::isfinite(size)) throw InputError(model.where, "the model has no extent in 3D");
+  const double tol = 1e-8 * size;
+  struct Use {
+    Vec3 a, b;
+    std::string who;
+  };
+  std::map<std::string, Use> first_use;
+  for (const Patch& patch : model.patches) {
+    const std::shared_ptr<const Surface> gs = generation_surface(patch);
+    check_patch(patch, *gs, size);
+    (void)Domain::build(patch.trim);
+    for (std::size_t ci = 0; ci < patch.trim.curves.size(); ++ci) {
+      const std::string& edge = patch.curve_edge[ci];
+      if (edge.empty()) continue;
+      const Curve& c = patch.trim.curves[ci];
+      const Vec3 a = gs->point(c.pieces.front().start()), b = gs->point(c.pieces.back().end());
+      const std::string who = "curve '" + c.id + "' of patch '" + patch.id + "'";
+      const auto it = first_use.find(edge);
+      if (it == first_use.end()) {
+        first_use.emplace(edge, Use{a, b, who});
+        continue;
+      }
+      const double gap = std::min(std::max((a - it->second.a).norm(), (b - it->second.b).norm()),
+                                  std::max((a - it->second.b).norm(), (b - it->second.a).norm()));
+      if (!(gap <= tol))
+        throw InputError(c.where, "shared edge '" + edge + "': " + who + " does not meet " + it->second.who + " at its ends (gap " +
+                                      fmt(gap) + ")");
+    }
+  }
+}
+
 double model_size(const SurfaceModel& model) {
   Eigen::AlignedBox3d box;
   for (const Patch& patch : model.patches) {
@@ -243,8 +276,8 @@ GeneratedModel generate_model(const SurfaceModel& model, std::shared_ptr<const c
   MFP_CHECK(invalid.empty(), "GeneratorOptions: " + invalid);
   MFP_CHECK(!model.patches.empty(), "a surface model needs at least one patch");
   core::Stopwatch total;
+  validate_model(model);
   const double size = model_size(model);
-  if (!(size > 0.0) || !std::isfinite(size)) throw InputError(model.where, "the model has no extent in 3D");
   const double tol = 1e-8 * size;
 
   // 1. Check every patch and estimate the point count before placing any node.
@@ -259,7 +292,6 @@ GeneratedModel generate_model(const SurfaceModel& model, std::shared_ptr<const c
   double ideal = 0.0;
   for (const Patch& patch : model.patches) {
     std::shared_ptr<const Surface> gs = generation_surface(patch);
-    check_patch(patch, *gs, size);
     Domain domain = Domain::build(patch.trim);
     auto field = std::make_shared<SurfaceMetricField>(gs, metric);
     ideal += estimate_ideal_count(domain, *field);

@@ -196,6 +196,56 @@ const std::string kGoodProblem =
     "    - {curves: [outer], type: dirichlet, value: exact}\n"
     "    - {curves: [hole], type: neumann, value: \"0\"}\n";
 
+// Surface models: the same one-line errors with file, line and key.
+int line_of(const std::string& text, const std::string& fragment) {
+  const auto at = text.find(fragment);
+  return at == std::string::npos ? -1 : 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(at), '\n'));
+}
+std::string surface_case(const std::string& surfaces, const std::string& patches, const std::string& rest = "metric: {h: 0.1}\n") {
+  return "geometry:\n  surfaces:\n" + surfaces + "  patches:\n" + patches + rest;
+}
+BadCase surface_bad(const char* name, const std::string& yaml, const std::string& at, const char* key, const char* text) {
+  return BadCase{name, yaml, line_of(yaml, at), key, text};
+}
+const std::string kPlane = "    - {id: s, type: plane, origin: [0, 0, 0], u_axis: [1, 0, 0], v_axis: [0, 1, 0]}\n";
+const std::string kShifted = "    - {id: t, type: plane, origin: [1, 0, 0.1], u_axis: [1, 0, 0], v_axis: [0, 1, 0]}\n";
+const std::string kCap = "    - {id: s, type: sphere, radius: 1, latitudes: [0, 90]}\n";
+
+INSTANTIATE_TEST_SUITE_P(
+    Surfaces, CliBadInput,
+    ::testing::Values(
+        surface_bad("surface-net", surface_case("    - {id: s, type: nurbs, degree: [2, 1], points: [[[0,0,0],[1,0,0]],[[0,1,0],[1,1,0]]]}\n",
+                                                "    - {id: p, surface: s, sides: {}}\n"),
+                    "type: nurbs", "geometry.surfaces[0].points", "needs at least"),
+        surface_bad("surface-knots", surface_case("    - {id: s, type: nurbs, degree: [1, 1], points: [[[0,0,0],[1,0,0]],[[0,1,0],[1,1,0]]], knots_u: [0, 0, 1]}\n",
+                                                  "    - {id: p, surface: s, sides: {}}\n"),
+                    "type: nurbs", "geometry.surfaces[0].knots_u", "knots"),
+        surface_bad("unknown-surface-type", surface_case("    - {id: s, type: torus}\n", "    - {id: p, surface: s, sides: {}}\n"),
+                    "torus", "geometry.surfaces[0].type", "unknown surface type"),
+        surface_bad("unknown-surface-id", surface_case(kPlane, "    - {id: p, surface: nope, sides: {}}\n"), "nope",
+                    "geometry.patches[0].surface", "no surface"),
+        surface_bad("trim-outside", surface_case(kPlane, "    - id: p\n      surface: s\n      curves:\n        - {id: o, type: polyline, points: [[0,0],[1.5,0],[1.5,1],[0,1]], closed: true}\n      loops: [[o]]\n"),
+                    "{id: o", "geometry.patches[0].curves[0]", "leaves the parameter domain"),
+        surface_bad("degenerate-no-pole", surface_case(kCap, "    - {id: p, surface: s, sides: {}}\n"), "sides", "geometry.patches[0].sides",
+                    "collapses to one point in 3D (a degenerate side of the parameter box); declare it with `pole: v_max`"),
+        surface_bad("edge-ends-apart", surface_case(kPlane + kShifted, "    - {id: p, surface: s, sides: {u_max: e}}\n    - {id: q, surface: t, sides: {u_min: e}}\n"),
+                    "id: q", "geometry.patches[1].sides", "does not meet"),
+        surface_bad("edge-on-the-pole", surface_case(kCap, "    - {id: p, surface: s, pole: v_max, sides: {v_max: e}}\n"), "pole: v_max",
+                    "geometry.patches[0].sides.v_max", "is the pole"),
+        surface_bad("pole-curve-not-a-line", surface_case(kCap, "    - id: p\n      surface: s\n      pole: v_max\n      curves:\n        - {id: c, type: circle, center: [0.5, 0.4], radius: 0.1}\n      loops: [[c]]\n"),
+                    "{id: c", "geometry.patches[0].curves[0]", "must be lines"),
+        surface_bad("problem-on-surface", surface_case(kPlane, "    - {id: p, surface: s, sides: {}}\n", "metric: {h: 0.1}\nproblem: {source: 1, boundary: []}\n"),
+                    "problem:", "problem", "flat domains"),
+        surface_bad("spacing-on-surface", surface_case(kPlane, "    - {id: p, surface: s, sides: {}}\n", "metric: {spacing: {h1: 0.1, h2: 0.1}}\n"),
+                    "spacing", "metric.spacing", "flat domains"),
+        surface_bad("tensor3-not-spd", surface_case(kPlane, "    - {id: p, surface: s, sides: {}}\n", "metric: {tensor: {m11: 1, m12: 2, m22: 1, m33: 1}}\n"),
+                    "tensor", "metric.tensor", "positive definite"),
+        surface_bad("h3-negative-somewhere", surface_case(kCap, "    - {id: p, surface: s, pole: v_max, sides: {u_min: m, u_max: m}}\n", "metric: {h: \"0.2 - 0.3 * z\"}\n"),
+                    "metric:", "metric.h", "> 0"),
+        surface_bad("edge-on-a-flat-curve", "geometry:\n  curves:\n    - {id: o, type: polyline, points: [[0,0],[1,0],[1,1],[0,1]], closed: true, edge: e}\n  loops: [[o]]\nmetric: {h: 0.1}\n",
+                    "edge: e", "geometry.curves[0].edge", "flat domain")),
+    bad_case_name);
+
 class CliSolveBadInput : public ::testing::TestWithParam<BadCase> {};
 
 TEST_P(CliSolveBadInput, OneLineExitTwoNoOutput) {
