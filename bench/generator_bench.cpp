@@ -1,4 +1,4 @@
-// Google Benchmark of the whole generator on the unit square.
+// Google Benchmark of the whole generator on the unit square and on a hemisphere.
 //   ./build/bench/generator_bench                      all sizes (1e6 takes seconds)
 //   ./build/bench/generator_bench --benchmark_filter=Graded/1000000
 // Each run reports points, points per second and seconds per phase as counters.
@@ -6,6 +6,7 @@
 // isotropic h = c (0.5 + x) (the spacing of the Medusa comparison, with c scaled to the
 // requested size; c = 0.00109 gives about 1e6 points).
 #include "mfp/generator/generator.hpp"
+#include "mfp/generator/surface_model.hpp"
 
 #include "bench_support.hpp"
 
@@ -29,20 +30,34 @@ class Graded final : public mfp::core::MetricField {
   double c_;
 };
 
-void run(benchmark::State& state, const mfp::core::MetricField& field) {
-  const gen::Domain domain = mfp::bench::unit_square();
-  gen::GeneratorOptions options;
-  options.max_points = 10'000'000;
-  gen::GeneratedCloud r;
+// Runs make() once per iteration and reports points, rate, quality and seconds per phase.
+template <class Make>
+void measure(benchmark::State& state, Make make) {
+  std::size_t points = 0;
+  gen::GeneratorSummary summary;
   for (auto _ : state) {
-    r = gen::generate(domain, field, options);
+    auto r = make();
     benchmark::DoNotOptimize(r.cloud.uv.data());
+    points = r.cloud.size();
+    summary = r.summary;
   }
-  const double n = static_cast<double>(r.cloud.size());
+  const double n = static_cast<double>(points);
   state.counters["points"] = n;
   state.counters["points_per_s"] = benchmark::Counter(n * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
-  state.counters["alpha_1.1"] = r.summary.final_pass().quality.alpha_r;
-  for (const auto& [phase, seconds] : r.summary.final_pass().times.phases) state.counters["s_" + phase] = seconds;
+  state.counters["alpha_1.1"] = summary.final_pass().quality.alpha_r;
+  state.counters["nc_2_6"] = summary.final_pass().quality.fraction_nc_2_6;
+  for (const auto& [phase, seconds] : summary.final_pass().times.phases) state.counters["s_" + phase] = seconds;
+}
+
+gen::GeneratorOptions bench_options() {
+  gen::GeneratorOptions options;
+  options.max_points = 10'000'000;
+  return options;
+}
+
+void run(benchmark::State& state, const mfp::core::MetricField& field) {
+  const gen::Domain domain = mfp::bench::unit_square();
+  measure(state, [&] { return gen::generate(domain, field, bench_options()); });
 }
 
 void Isotropic(benchmark::State& state) {
@@ -62,10 +77,37 @@ void GradedIsotropic(benchmark::State& state) {
   run(state, Graded(c));
 }
 
+// The hemisphere of cases/paper/hemisphere.yaml (a pole through the secondary map and a
+// seam used twice) with uniform 3D spacing h: N = 2 pi / h^2.
+void Hemisphere(benchmark::State& state) {
+  auto sphere = std::make_shared<gen::SphereSurface>(gen::AxisFrame{}, 1.0, 0.0, 2 * std::numbers::pi, 0.0, 0.5 * std::numbers::pi);
+  gen::Patch patch;
+  patch.id = "cap";
+  patch.surface = sphere;
+  patch.pole = gen::Side::VMax;
+  const gen::PoleMap map(sphere, gen::Side::VMax);
+  std::vector<gen::CurveUse> loop;
+  for (gen::Side side : {gen::Side::VMin, gen::Side::UMax, gen::Side::UMin}) {
+    const auto [a, b] = map.side_in_triangle(side);
+    patch.trim.curves.push_back({gen::to_string(side), {gen::NurbsCurve::line(a, b)}, {}});
+    patch.curve_edge.push_back(side == gen::Side::VMin ? "" : "seam");
+    loop.push_back({static_cast<int>(patch.trim.curves.size()) - 1, false, {}});
+  }
+  patch.trim.loops.push_back(loop);
+  patch.trim.loop_refs.push_back({});
+  gen::SurfaceModel model;
+  model.patches.push_back(patch);
+  const double h = std::sqrt(2 * std::numbers::pi / static_cast<double>(state.range(0)));
+  auto metric = std::make_shared<mfp::core::UniformMetricField3>(mfp::core::Matrix3::Identity() / (h * h));
+  measure(state, [&] { return gen::generate_model(model, metric, bench_options()); });
+}
+
 BENCHMARK(Isotropic)->Arg(10'000)->Arg(100'000)->Arg(1'000'000)->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK(Anisotropic)->Arg(10'000)->Arg(100'000)->Arg(1'000'000)->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK(GradedIsotropic)->Arg(10'000)->Arg(100'000)->Arg(1'000'000)->Unit(benchmark::kMillisecond)->Iterations(1);
 
 }  // namespace
+
+BENCHMARK(Hemisphere)->Arg(10'000)->Arg(100'000)->Arg(1'000'000)->Unit(benchmark::kMillisecond)->Iterations(1);
 
 BENCHMARK_MAIN();

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <set>
+
 #include <array>
 #include <cstdio>
 #include <fstream>
@@ -370,6 +372,60 @@ TEST(CliAdapt, SmallAdaptiveRunWritesLevelsAndAFallingConvergenceTable) {
   EXPECT_EQ(missing.code, 2);
   EXPECT_EQ(std::count(missing.err.begin(), missing.err.end(), '\n'), 1) << missing.err;
   EXPECT_NE(missing.err.find("convergence.csv"), std::string::npos) << missing.err;
+}
+
+TEST(CliBench, PrintsTheTable2RowOfEveryCaseAndWritesTheirClouds) {
+  const auto dir = test::temp_dir("cli-bench");
+  const CliRun r = run_mfp("bench " + test::source_path("cases/paper/hemisphere.yaml") + " " +
+                               test::source_path("cases/paper/corner.yaml") + " -o " + (dir / "out").string(),
+                           dir);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("alpha_1.1"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("NC_1.1 in [2,6] [%]"), std::string::npos) << r.out;
+  // One row per case: name, patches, nodes, alpha, mean NC, two percentages, time.
+  std::istringstream in(r.out);
+  std::string line;
+  int rows = 0;
+  while (std::getline(in, line)) {
+    std::istringstream row(line);
+    std::string name;
+    double patches = 0, nodes = 0, alpha = 0, nc = 0, pa = 0, pn = 0, t = -1;
+    if (!(row >> name >> patches >> nodes >> alpha >> nc >> pa >> pn >> t)) continue;
+    ++rows;
+    EXPECT_TRUE(name == "hemisphere" || name == "corner") << line;
+    EXPECT_EQ(patches, name == "corner" ? 4 : 1);
+    EXPECT_GT(nodes, 100);
+    EXPECT_GE(alpha, 0.8);
+    EXPECT_GE(pn, 80.0);
+    EXPECT_TRUE(std::filesystem::exists(dir / "out" / name / "cloud.csv")) << name;
+  }
+  EXPECT_EQ(rows, 2) << r.out;
+  const CliRun bad = run_mfp("bench " + (dir / "nowhere").string(), dir);
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_NE(bad.err.find("no such case file or folder"), std::string::npos) << bad.err;
+}
+
+TEST(CliSurface, GenerateWritesA3DCloudWithPatchColumn) {
+  const auto dir = test::temp_dir("cli-surface");
+  const CliRun r = run_mfp("generate " + test::source_path("cases/paper/beam.yaml") + " -o " + (dir / "out").string(), dir);
+  ASSERT_EQ(r.code, 0) << r.err;
+  std::ifstream in(dir / "out" / "cloud.csv");
+  std::string header, row;
+  std::getline(in, header);
+  EXPECT_EQ(header, "id,kind,x,y,z,pu,pv,m11,m12,m22,curve,nx,ny,alpha,nc,patch");
+  std::set<std::string> patches;
+  double zmin = 1e300;
+  while (std::getline(in, row)) {
+    patches.insert(row.substr(row.rfind(',') + 1));
+    std::istringstream f(row);
+    std::string cell;
+    for (int k = 0; k < 5 && std::getline(f, cell, ','); ++k)
+      if (k == 4) zmin = std::min(zmin, std::stod(cell));
+  }
+  EXPECT_EQ(patches, (std::set<std::string>{"left", "right", "web"}));
+  EXPECT_NEAR(zmin, -1.2, 1e-12);  // the web hangs below the flange
+  EXPECT_TRUE(std::filesystem::exists(dir / "out" / "cloud.vtu"));
+  EXPECT_TRUE(std::filesystem::exists(dir / "out" / "summary.json"));
 }
 
 }  // namespace
