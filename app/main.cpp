@@ -41,6 +41,14 @@ Loaded load(const std::string& path) {
   return {std::move(c), std::move(d)};
 }
 
+// `mfp check`: the estimated point count must stay within generator.max_points.
+void refuse_if_too_many(const Loaded& l, double ideal) {
+  if (ideal > static_cast<double>(l.c.generator.max_points))
+    throw InputError(l.c.ref("generator.max_points"),
+                     "the metric asks for about " + std::to_string(std::llround(ideal)) +
+                         " points, more than generator.max_points = " + std::to_string(l.c.generator.max_points));
+}
+
 int run_check_model(const Loaded& l, const std::string& path) {
   try {
     mfp::generator::validate_model(*l.c.model);
@@ -52,10 +60,7 @@ int run_check_model(const Loaded& l, const std::string& path) {
     }
     std::printf("check: %s is valid: %zu patches, model size %.6g; about %.0f points (integral of sqrt(det M))\n", path.c_str(),
                 l.c.model->patches.size(), mfp::generator::model_size(*l.c.model), ideal);
-    if (ideal > static_cast<double>(l.c.generator.max_points))
-      throw InputError(l.c.ref("generator.max_points"),
-                       "the metric asks for about " + std::to_string(std::llround(ideal)) +
-                           " points, more than generator.max_points = " + std::to_string(l.c.generator.max_points));
+    refuse_if_too_many(l, ideal);
   } catch (const InputError& e) {
     throw l.c.locate(e);
   }
@@ -70,10 +75,7 @@ int run_check(const std::string& path) {
     std::printf("check: %s is valid: %zu curves, %zu loops, %zu cracks, area %.6g; about %.0f points (integral of sqrt(det M))\n",
                 path.c_str(), l.c.geometry.curves.size(), l.c.geometry.loops.size(), l.c.geometry.cracks.size(),
                 l.domain.area(), ideal);
-    if (ideal > static_cast<double>(l.c.generator.max_points))
-      throw InputError(l.c.ref("generator.max_points"),
-                       "the metric asks for about " + std::to_string(std::llround(ideal)) +
-                           " points, more than generator.max_points = " + std::to_string(l.c.generator.max_points));
+    refuse_if_too_many(l, ideal);
   } catch (const InputError& e) {
     throw l.c.locate(e);
   }
