@@ -218,7 +218,7 @@ void check_patch(const Patch& patch, const Surface& gs, double size) {
 
 }  // namespace
 
-void validate_model(const SurfaceModel& model) {
+double validate_model(const SurfaceModel& model) {
   const double size = model_size(model);
   if (!(size > 0.0) || !std::isfinite(size)) throw InputError(model.where, "the model has no extent in 3D");
   const double tol = 1e-8 * size;
@@ -249,6 +249,7 @@ void validate_model(const SurfaceModel& model) {
                                       fmt(gap) + ")");
     }
   }
+  return size;
 }
 
 double model_size(const SurfaceModel& model) {
@@ -276,8 +277,7 @@ GeneratedModel generate_model(const SurfaceModel& model, std::shared_ptr<const c
   MFP_CHECK(invalid.empty(), "GeneratorOptions: " + invalid);
   MFP_CHECK(!model.patches.empty(), "a surface model needs at least one patch");
   core::Stopwatch total;
-  validate_model(model);
-  const double size = model_size(model);
+  const double size = validate_model(model);
   const double tol = 1e-8 * size;
 
   // 1. Check every patch and estimate the point count before placing any node.

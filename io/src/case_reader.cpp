@@ -100,6 +100,22 @@ class CaseReader {
     return Expression(yaml_.expression_text(n, key), {"x", "y"}, yaml_.ref(n, key));
   }
 
+  // metric.background: the CSV named relative to the case file, read by `reader`; a file
+  // error without a line is reported at the key.
+  template <class Reader>
+  auto read_background(const YAML::Node& n, Reader reader) {
+    const std::string rel = yaml_.string(n, "metric.background");
+    note(n, "metric.background");
+    std::filesystem::path p(rel);
+    if (p.is_relative()) p = std::filesystem::path(case_.file).parent_path() / p;
+    try {
+      return reader(p.string(), "metric.background");
+    } catch (const InputError& e) {
+      if (e.where().line == 0) throw InputError(yaml_.ref(n, "metric.background"), e.message() + " (" + p.string() + ")");
+      throw;
+    }
+  }
+
   void read_metric(const YAML::Node& m) {
     yaml_.expect_map(m, "metric", {"h", "spacing", "tensor", "background"});
     note(m, "metric");
@@ -137,16 +153,7 @@ class CaseReader {
       spec.field = AnalyticMetricField::tensor(std::move(a), std::move(b), std::move(c));
     } else {
       spec.form = MetricSpec::Form::Background;
-      const std::string rel = yaml_.string(m["background"], "metric.background");
-      note(m["background"], "metric.background");
-      std::filesystem::path p(rel);
-      if (p.is_relative()) p = std::filesystem::path(case_.file).parent_path() / p;
-      try {
-        spec.field = read_background_csv(p.string(), "metric.background");
-      } catch (const InputError& e) {
-        if (e.where().line == 0) throw InputError(yaml_.ref(m["background"], "metric.background"), e.message() + " (" + p.string() + ")");
-        throw;
-      }
+      spec.field = read_background(m["background"], read_background_csv);
     }
   }
 
@@ -193,16 +200,7 @@ class CaseReader {
       case_.metric3 = AnalyticMetricField3::tensor(std::move(e));
     } else {
       case_.metric.form = MetricSpec::Form::Background;
-      const std::string rel = yaml_.string(m["background"], "metric.background");
-      note(m["background"], "metric.background");
-      std::filesystem::path p(rel);
-      if (p.is_relative()) p = std::filesystem::path(case_.file).parent_path() / p;
-      try {
-        case_.metric3 = read_background3_csv(p.string(), "metric.background");
-      } catch (const InputError& e) {
-        if (e.where().line == 0) throw InputError(yaml_.ref(m["background"], "metric.background"), e.message() + " (" + p.string() + ")");
-        throw;
-      }
+      case_.metric3 = read_background(m["background"], read_background3_csv);
     }
   }
 

@@ -68,8 +68,8 @@ GeneratedModel generate_model(const SurfaceModel& model, std::shared_ptr<const c
 // The checks generate_model() makes before placing any node: every patch's trim is a valid
 // domain inside its parameter box (or triangle), no trimming curve collapses to a point
 // without a declared pole, and the curves of every shared edge have the same two ends in
-// 3D. Throws core::InputError naming the patch and curve.
-void validate_model(const SurfaceModel& model);
+// 3D. Returns the model size; throws core::InputError naming the patch and curve.
+double validate_model(const SurfaceModel& model);
 
 // The generation surface of a patch: its surface, or the secondary map over it.
 std::shared_ptr<const Surface> generation_surface(const Patch& patch);
