@@ -75,27 +75,33 @@ AdaptResult run_adaptive(const AdaptInputs& in, const std::function<void(const L
     }
 
     clock.restart();
-    solver::Solution s = solver::solve(r.cloud, in.problem, in.solver);
-    if (!s.summary.converged) {
-      result.stop_reason = "level " + std::to_string(level) + " failed: " + s.summary.message;
+    solver::EstimatedSolution es = solver::solve_and_estimate(r.cloud, in.problem, in.solver, cubic);
+    if (!es.solution.summary.converged) {
+      result.stop_reason = "level " + std::to_string(level) + " failed: " + es.solution.summary.message;
       result.failed = true;
       break;
     }
-    solver::Solution s3 = solver::solve(r.cloud, in.problem, cubic);
-    r.t_solve = clock.seconds();
-    r.solve = s.summary;
-    r.uh = std::move(s.u);
-    r.uh_cubic = s3.summary.converged ? std::move(s3.u) : r.uh;
-
-    clock.restart();
+    if (!es.estimated) {
+      result.stop_reason = "level " + std::to_string(level) + " failed: no error estimate: " + es.message;
+      result.failed = true;
+      break;
+    }
+    r.t_solve = clock.seconds() - es.seconds;
+    r.t_estimate = es.seconds;
+    r.solve = es.solution.summary;
+    r.uh = std::move(es.solution.u);
+    r.defect_rows_skipped = es.rows_skipped;
     const std::size_t n = r.cloud.size();
+    r.uh_corrected.resize(n);
     r.estimate.resize(n);
     double est2 = 0.0;
     for (std::size_t i = 0; i < n; ++i) {
-      r.estimate[i] = std::abs(r.uh[i] - r.uh_cubic[i]);
+      r.uh_corrected[i] = r.uh[i] + es.error[i];
+      r.estimate[i] = std::abs(es.error[i]);
       r.est_max = std::max(r.est_max, r.estimate[i]);
       est2 += r.estimate[i] * r.estimate[i];
     }
+    clock.restart();
     r.est_rms = std::sqrt(est2 / static_cast<double>(n));
     if (exact_known) {
       r.exact.resize(n);
@@ -116,11 +122,11 @@ AdaptResult run_adaptive(const AdaptInputs& in, const std::function<void(const L
     // The next level's metric.
     std::vector<core::Metric2> next;
     if (!last && !reached && o.mode == Mode::Adaptive) {
-      const std::vector<double>& values = o.estimator == Estimator::Exact && exact_known ? r.exact : r.uh_cubic;
+      const std::vector<double>& values = o.estimator == Estimator::Exact && exact_known ? r.exact : r.uh_corrected;
       const solver::StencilBuilder stencils(r.cloud);
       const auto hessians = recover_hessians(r.cloud, stencils, values);
       const auto edges = directional_errors(r.cloud, stencils, hessians, o.anisotropic);
-      r.t_estimate = clock.seconds();
+      r.t_estimate += clock.seconds();
       clock.restart();
       // Targets of O(1): divide by the median directional error.
       std::vector<double> all;
@@ -161,7 +167,7 @@ AdaptResult run_adaptive(const AdaptInputs& in, const std::function<void(const L
       }
       r.t_fit = clock.seconds();
     } else {
-      r.t_estimate = clock.seconds();
+      r.t_estimate += clock.seconds();
     }
     r.t_total = total.seconds();
     on_level(r);

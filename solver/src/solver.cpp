@@ -8,8 +8,10 @@
 #include <Eigen/Sparse>
 #include <Eigen/UmfPackSupport>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <memory>
 #include <sstream>
 
 #ifdef _OPENMP
@@ -139,14 +141,24 @@ NodeData sample_problem(const core::PointCloud& cloud, const Problem& problem) {
   return d;
 }
 
-}  // namespace
+// The assembled collocation system. Each stored row is the PDE's (or the condition's) row
+// times scale(r), so that its largest entry is 1.
+struct System {
+  Eigen::SparseMatrix<double> A;
+  Eigen::VectorXd rhs, scale;
+  std::vector<char> fixed;   // Dirichlet rows (u_i = g_i)
+  std::vector<char> failed;  // rows whose stencil stayed rank deficient (left empty)
+  int n_nodes = 0, n_unknowns = 0;
+};
 
-Solution solve(const core::PointCloud& cloud, const Problem& problem, const SolverOptions& options) {
+// Stencils, shape functions and assembly. Returns false, with summary.message set, when
+// stencils stay rank deficient, unless tolerate_failed (their rows are then left empty and
+// marked in System::failed).
+bool assemble(const core::PointCloud& cloud, const Problem& problem, const SolverOptions& options, SolveSummary& s,
+              System& sys, bool tolerate_failed) {
   const std::string invalid = options.validate();
   MFP_CHECK(invalid.empty(), "SolverOptions: " + invalid);
   const int n_nodes = static_cast<int>(cloud.size());
-  Solution out;
-  SolveSummary& s = out.summary;
   s.nodes = cloud.size();
 #ifdef _OPENMP
   s.threads = omp_get_max_threads();
@@ -229,20 +241,39 @@ Solution solve(const core::PointCloud& cloud, const Problem& problem, const Solv
         std::vector<Vec2> pts;
         pts.reserve(stencils[i].size());
         for (int j : stencils[i]) pts.push_back(position(j));
+        // Of the weight widths whose -Laplace centre is positive, the one with the smallest
+        // bound of the Taylor remainder, sum_j |w_j| |xi_j|^3 (the first term the basis does
+        // not reproduce); a Dirichlet row takes the first width.
+        const Eigen::Matrix2d L = metric.sqrt().matrix();
+        double best_bound = INFINITY;
+        bool positive = false;
         for (double width : {0.15, 0.3, 0.5}) {
           ShapeWeights w = wls_weights(pts, metric, m, width);
           if (!w.full_rank || w.condition > options.max_condition) break;  // enlarge instead
           const double centre = pde_row ? laplace_centre(w) : 1.0;
-          if (centre > best_centre) {
+          if (centre > 0.0) {
+            double bound = 0.0;
+            if (pde_row)
+              for (std::size_t j = 1; j < pts.size(); ++j)
+                bound += std::abs(w.weights(kDxx, static_cast<int>(j)) + w.weights(kDyy, static_cast<int>(j))) *
+                         std::pow((L * (pts[j] - pts[0])).norm(), 3);
+            if (!positive || bound < best_bound) {
+              best_bound = bound;
+              best_centre = centre;
+              best = std::move(w);
+              best_stencil = stencils[i];
+            }
+            positive = true;
+            if (!pde_row) break;
+          } else if (!positive && centre > best_centre) {
             best_centre = centre;
             best = std::move(w);
             best_stencil = stencils[i];
           }
-          if (centre > 0.0) {
-            done = true;
-            break;
-          }
-          repaired[i] = 1;
+        }
+        if (positive) {
+          if (best_centre > 0.0 && attempt + frame > 0) repaired[i] = 1;
+          done = true;
         }
         if (attempt > 0 && !done) enlarged[i] = 1;
       }
@@ -273,11 +304,15 @@ Solution solve(const core::PointCloud& cloud, const Problem& problem, const Solv
     else s.max_condition = std::max(s.max_condition, weights[i].condition);
   }
   s.stencil_mean = n_nodes > 0 ? size_sum / n_nodes : 0.0;
-  if (s.stencils_failed > 0) {
+  if (s.stencils_failed > 0 && !tolerate_failed) {
     s.message = std::to_string(s.stencils_failed) + " stencils are rank deficient even after enlargement";
-    out.u.assign(cloud.size(), 0.0);
-    return out;
+    return false;
   }
+  sys.n_nodes = n_nodes;
+  sys.n_unknowns = n_unknowns;
+  sys.fixed.assign(n_unknowns, 0);
+  sys.failed.assign(n_unknowns, 0);
+  sys.scale = Eigen::VectorXd::Ones(n_unknowns);
 
   // Assembly: one row per node and one per ghost, rows equilibrated (largest entry 1).
   clock.restart();
@@ -293,9 +328,18 @@ Solution solve(const core::PointCloud& cloud, const Problem& problem, const Solv
     for (std::size_t j = 0; j < st.size(); ++j)
       if (coef[j] != 0.0) rows[row].emplace_back(st[j], coef[j] * scale);
     rhs(row) = b * scale;
+    sys.scale(row) = scale;
   };
 #pragma omp parallel for schedule(dynamic, 256)
   for (int i = 0; i < n_nodes; ++i) {
+    if (!weights[i].full_rank) {
+      // Only with tolerate_failed: the row (and its ghost's) stays empty.
+      sys.failed[i] = 1;
+      if (ghost_of[i] >= 0) sys.failed[ghost_of[i]] = 1;
+      rhs(i) = 0.0;
+      if (ghost_of[i] >= 0) rhs(ghost_of[i]) = 0.0;
+      continue;
+    }
     const auto& st = stencils[i];
     const auto& W = weights[i].weights;
     const int n = static_cast<int>(st.size());
@@ -336,6 +380,7 @@ Solution solve(const core::PointCloud& cloud, const Problem& problem, const Solv
       store(i, st, coef, b);
     }
     if (dirichlet) {
+      sys.fixed[i] = 1;
       std::fill(coef.begin(), coef.end(), 0.0);
       coef[0] = 1.0;
       store(i, st, coef, d.g[i]);
@@ -355,60 +400,149 @@ Solution solve(const core::PointCloud& cloud, const Problem& problem, const Solv
   }
   rows.clear();
   rows.shrink_to_fit();
-  Eigen::SparseMatrix<double> A(n_unknowns, n_unknowns);
+  Eigen::SparseMatrix<double>& A = sys.A;
+  A.resize(n_unknowns, n_unknowns);
   A.setFromTriplets(triplets.begin(), triplets.end());
   triplets.clear();
   triplets.shrink_to_fit();
   A.makeCompressed();
+  sys.rhs = std::move(rhs);
   s.nonzeros = static_cast<std::size_t>(A.nonZeros());
   s.ghost_nodes = ghost_pos.size();
   s.times.add("assembly", clock.seconds());
+  return true;
+}
 
-  // Linear solve.
-  clock.restart();
-  const bool direct = options.linear_solver == LinearSolverKind::Direct ||
-                      (options.linear_solver == LinearSolverKind::Auto && cloud.size() <= options.direct_limit);
-  Eigen::VectorXd u;
-  if (direct) {
-    s.linear_solver = "direct (UMFPACK)";
-    Eigen::UmfPackLU<Eigen::SparseMatrix<double>> lu;
-    lu.compute(A);
-    if (lu.info() != Eigen::Success) {
-      s.message = "the system matrix is singular (UMFPACK could not factorise it)";
+// The factorised system: UMFPACK's LU, or BiCGSTAB with its ILUT preconditioner; built once,
+// then used for any number of right-hand sides.
+class LinearSolver {
+ public:
+  bool factorize(const System& sys, const SolverOptions& options, SolveSummary& s) {
+    Stopwatch clock;
+    direct_ = options.linear_solver == LinearSolverKind::Direct ||
+              (options.linear_solver == LinearSolverKind::Auto && static_cast<std::size_t>(sys.n_nodes) <= options.direct_limit);
+    A_ = &sys.A;
+    if (direct_) {
+      s.linear_solver = "direct (UMFPACK)";
+      lu_ = std::make_unique<Eigen::UmfPackLU<Eigen::SparseMatrix<double>>>();
+      lu_->compute(sys.A);
+      if (lu_->info() != Eigen::Success) s.message = "the system matrix is singular (UMFPACK could not factorise it)";
     } else {
-      u = lu.solve(rhs);
-      if (lu.info() != Eigen::Success) s.message = "UMFPACK could not solve the system";
+      s.linear_solver = "BiCGSTAB + ILUT";
+      Ar_ = sys.A;
+      it_ = std::make_unique<Iterative>();
+      it_->preconditioner().setDroptol(options.ilut_drop);
+      it_->preconditioner().setFillfactor(options.ilut_fill);
+      it_->setTolerance(options.tolerance);
+      it_->setMaxIterations(options.max_iterations);
+      it_->compute(Ar_);
+      if (it_->info() != Eigen::Success) s.message = "the ILUT preconditioner failed (the system matrix may be singular)";
     }
-  } else {
-    s.linear_solver = "BiCGSTAB + ILUT";
-    const Eigen::SparseMatrix<double, Eigen::RowMajor> Ar = A;
-    Eigen::BiCGSTAB<Eigen::SparseMatrix<double, Eigen::RowMajor>, Eigen::IncompleteLUT<double>> it;
-    it.preconditioner().setDroptol(options.ilut_drop);
-    it.preconditioner().setFillfactor(options.ilut_fill);
-    it.setTolerance(options.tolerance);
-    it.setMaxIterations(options.max_iterations);
-    it.compute(Ar);
-    if (it.info() != Eigen::Success) {
-      s.message = "the ILUT preconditioner failed (the system matrix may be singular)";
+    s.times.add("factorize", clock.seconds());
+    return s.message.empty();
+  }
+
+  // Solves A x = b; false (with summary.message) when the solve fails or its residual is large.
+  bool solve(const Eigen::VectorXd& b, Eigen::VectorXd& x, SolveSummary& s) {
+    Stopwatch clock;
+    std::string message;
+    if (direct_) {
+      x = lu_->solve(b);
+      if (lu_->info() != Eigen::Success) message = "UMFPACK could not solve the system";
     } else {
-      u = it.solve(rhs);
-      s.iterations = static_cast<int>(it.iterations());
-      if (it.info() != Eigen::Success)
-        s.message = "BiCGSTAB did not converge in " + std::to_string(s.iterations) + " iterations (estimated error " +
-                    std::to_string(it.error()) + ")";
+      x = it_->solve(b);
+      s.iterations += static_cast<int>(it_->iterations());
+      if (it_->info() != Eigen::Success)
+        message = "BiCGSTAB did not converge in " + std::to_string(it_->iterations()) + " iterations (estimated error " +
+                  std::to_string(it_->error()) + ")";
     }
+    if (x.size() == b.size() && x.allFinite()) {
+      const double bnorm = b.norm();
+      s.residual = std::max(s.residual, (*A_ * x - b).norm() / (bnorm > 0.0 ? bnorm : 1.0));
+      if (message.empty() && !(s.residual < 1e-6)) message = "the solution's residual " + std::to_string(s.residual) + " is too large";
+    } else if (message.empty()) {
+      message = "the linear solve produced no finite solution";
+    }
+    s.times.add("solve", clock.seconds());
+    if (!message.empty() && s.message.empty()) s.message = message;
+    return message.empty();
   }
-  if (u.size() == n_unknowns && u.allFinite()) {
-    const double bnorm = rhs.norm();
-    s.residual = (A * u - rhs).norm() / (bnorm > 0.0 ? bnorm : 1.0);
-    if (s.message.empty() && !(s.residual < 1e-6)) s.message = "the solution's residual " + std::to_string(s.residual) + " is too large";
-  } else if (s.message.empty()) {
-    s.message = "the linear solve produced no finite solution";
+
+ private:
+  using Iterative = Eigen::BiCGSTAB<Eigen::SparseMatrix<double, Eigen::RowMajor>, Eigen::IncompleteLUT<double>>;
+  bool direct_ = true;
+  const Eigen::SparseMatrix<double>* A_ = nullptr;
+  Eigen::SparseMatrix<double, Eigen::RowMajor> Ar_;
+  std::unique_ptr<Eigen::UmfPackLU<Eigen::SparseMatrix<double>>> lu_;
+  std::unique_ptr<Iterative> it_;
+};
+
+// Assembles, factorises and solves; x holds every unknown (nodes, then ghosts).
+bool solve_system(const core::PointCloud& cloud, const Problem& problem, const SolverOptions& options, SolveSummary& s,
+                  System& sys, LinearSolver& linear, Eigen::VectorXd& x) {
+  if (!assemble(cloud, problem, options, s, sys, false)) return false;
+  if (!linear.factorize(sys, options, s)) return false;
+  return linear.solve(sys.rhs, x, s);
+}
+
+std::vector<double> node_values(const Eigen::VectorXd& x, std::size_t n) {
+  std::vector<double> out(n, 0.0);
+  if (static_cast<std::size_t>(x.size()) >= n)
+    for (std::size_t i = 0; i < n; ++i) out[i] = x(static_cast<Eigen::Index>(i));
+  return out;
+}
+
+}  // namespace
+
+Solution solve(const core::PointCloud& cloud, const Problem& problem, const SolverOptions& options) {
+  Solution out;
+  System sys;
+  LinearSolver linear;
+  Eigen::VectorXd x;
+  out.summary.converged = solve_system(cloud, problem, options, out.summary, sys, linear, x);
+  out.u = node_values(x, cloud.size());
+  return out;
+}
+
+EstimatedSolution solve_and_estimate(const core::PointCloud& cloud, const Problem& problem, const SolverOptions& options,
+                                     const SolverOptions& higher) {
+  EstimatedSolution out;
+  System sys;
+  LinearSolver linear;
+  Eigen::VectorXd x;
+  SolveSummary& s = out.solution.summary;
+  s.converged = solve_system(cloud, problem, options, s, sys, linear, x);
+  out.solution.u = node_values(x, cloud.size());
+  if (!s.converged) return out;
+  // Defect correction: the higher-order operator L3 applied to uh gives the defect
+  // d = f - L3 uh, which approximates the truncation error of the scheme at uh; the error
+  // e = u - uh then solves A e = d (in the rows' scaling of A).
+  Stopwatch clock;
+  SolverOptions h = higher;
+  h.stabilization = Stabilization::None;  // the PDE itself: the stabilisation's own error counts
+  System sys3;
+  SolveSummary s3;
+  if (!assemble(cloud, problem, h, s3, sys3, true)) {
+    out.message = s3.message;
+    return out;
   }
-  s.converged = s.message.empty();
-  s.times.add("solve", clock.seconds());
-  out.u.assign(cloud.size(), 0.0);
-  if (u.size() == n_unknowns) for (int i = 0; i < n_nodes; ++i) out.u[i] = u(i);
+  MFP_CHECK(sys3.n_unknowns == sys.n_unknowns, "the higher-order system has other unknowns");
+  const Eigen::VectorXd defect = sys3.rhs - sys3.A * x;
+  Eigen::VectorXd b = Eigen::VectorXd::Zero(sys.n_unknowns);
+  for (int r = 0; r < sys.n_unknowns; ++r) {
+    if (sys.fixed[r] || sys3.failed[r]) continue;
+    b(r) = defect(r) / sys3.scale(r) * sys.scale(r);
+  }
+  out.rows_skipped = static_cast<std::size_t>(std::count(sys3.failed.begin(), sys3.failed.end(), 1));
+  Eigen::VectorXd e;
+  SolveSummary se;
+  if (!linear.solve(b, e, se)) {
+    out.message = "the defect-correction solve failed: " + se.message;
+    return out;
+  }
+  out.error = node_values(e, cloud.size());
+  out.estimated = true;
+  out.seconds = clock.seconds();
   return out;
 }
 

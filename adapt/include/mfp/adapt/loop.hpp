@@ -46,7 +46,10 @@ struct LevelResult {
   std::vector<core::BoundarySegment> boundary;
   generator::GeneratorSummary generator;
   solver::SolveSummary solve;
-  std::vector<double> uh, uh_cubic, estimate;  // estimate = |uh - uh_cubic|
+  std::vector<double> uh;            // the solution (quadratic basis)
+  std::vector<double> uh_corrected;  // uh + the defect-correction error estimate (higher order)
+  std::vector<double> estimate;      // |uh_corrected - uh|, the nodal error estimate
+  std::size_t defect_rows_skipped = 0;
   std::vector<double> exact;                   // empty without an exact solution
   double err_max = 0.0, err_rms = 0.0;          // true errors (exact known)
   double est_max = 0.0, est_rms = 0.0;

@@ -58,4 +58,21 @@ struct Solution {
 // (converged = false, message), never silent.
 Solution solve(const core::PointCloud& cloud, const Problem& problem, const SolverOptions& options);
 
+// A solution with an estimate of its nodal error by defect correction: the operator of the
+// `higher` options (a cubic basis on larger stencils, without stabilisation) applied to uh
+// gives the defect d = f - L3 uh, and the error estimate e solves A e = d with the
+// factorised matrix A of the solve itself (so uh + e is a higher-order solution, obtained
+// without inverting the less stable higher-order matrix).
+struct EstimatedSolution {
+  Solution solution;
+  std::vector<double> error;     // estimated u - uh at every node (empty unless estimated)
+  bool estimated = false;
+  std::string message;           // why there is no estimate, when there is none
+  std::size_t rows_skipped = 0;  // rows whose higher-order stencil stayed rank deficient (defect 0)
+  double seconds = 0.0;          // the estimate's time (assembly of L3 and the second solve)
+};
+
+EstimatedSolution solve_and_estimate(const core::PointCloud& cloud, const Problem& problem, const SolverOptions& options,
+                                     const SolverOptions& higher);
+
 }  // namespace mfp::solver
