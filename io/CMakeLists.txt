@@ -1,9 +1,11 @@
 find_package(nlohmann_json REQUIRED)
 add_library(mfp_io
+  src/adapt_output.cpp
   src/case_reader.cpp
   src/expression.cpp
   src/geometry_reader.cpp
   src/metric_spec.cpp
+  src/plot.cpp
   src/problem_spec.cpp
   src/writers.cpp
   src/yaml_util.cpp)

@@ -24,6 +24,7 @@ std::string AdaptOptions::validate() const {
   else if (!(max_anisotropy >= 1.0)) out << "max_anisotropy = " << max_anisotropy << " must be >= 1";
   else if (!(gradation >= 1.0)) out << "gradation = " << gradation << " must be >= 1";
   else if (!(growth > 1.0)) out << "growth = " << growth << " must be > 1";
+  else if (!(time_limit >= 0.0)) out << "time_limit = " << time_limit << " must be >= 0";
   return out.str();
 }
 
@@ -41,6 +42,22 @@ class ScaledField final : public core::MetricField {
 
 }  // namespace
 
+double headline_error(const AdaptOptions& o, bool exact_known, double err_max, double err_rms, double est_max, double est_rms) {
+  if (o.estimator == Estimator::Exact && exact_known) return o.norm == Norm::Max ? err_max : err_rms;
+  return o.norm == Norm::Max ? est_max : est_rms;
+}
+
+std::string stop_after(const AdaptOptions& o, int level, std::size_t points, double headline) {
+  if (o.target_error > 0.0 && headline <= o.target_error) return "target error reached";
+  if (level + 1 >= o.levels) return "maximum levels";
+  // Adaptive levels aim at growth x the points; uniform ones have about 4x.
+  const double next = (o.mode == Mode::Uniform ? 4.0 : o.growth) * static_cast<double>(points);
+  if (next > static_cast<double>(o.max_points))
+    return "point budget (the next level would aim at " + std::to_string(std::llround(next)) + " points, max_points " +
+           std::to_string(o.max_points) + ")";
+  return "";
+}
+
 AdaptResult run_adaptive(const AdaptInputs& in, const std::function<void(const LevelResult&)>& on_level,
                          const std::function<void(const std::string&)>& log) {
   const std::string invalid = in.adapt.validate();
@@ -51,16 +68,41 @@ AdaptResult run_adaptive(const AdaptInputs& in, const std::function<void(const L
   const double h_min = o.h_min > 0.0 ? o.h_min : 1e-5 * size;
   const double h_max = o.h_max > 0.0 ? o.h_max : 0.1 * size;
   AdaptResult result;
-  std::shared_ptr<const core::MetricField> field = in.initial;
+  result.levels = in.first_level;
   solver::SolverOptions cubic = in.solver;
+  // The defect's operator is applied, never inverted: wide weights on large stencils make it
+  // the most accurate (docs/adapt.md, "The error estimate").
   cubic.basis = solver::Basis::Cubic;
-  cubic.stencil_size = std::max(cubic.stencil_size, 20);
+  cubic.stencil_size = std::max(cubic.stencil_size, 30);
+  cubic.weight_width = 0.3;
   const bool exact_known = static_cast<bool>(in.problem.exact);
+  auto phase = [&](int level, const char* name) {
+    if (in.on_phase) in.on_phase(level, name);
+  };
+  auto field_of = [&](int level) -> std::shared_ptr<const core::MetricField> {
+    if (o.mode == Mode::Uniform)
+      return level == 0 ? in.initial : std::make_shared<ScaledField>(in.initial, std::pow(4.0, level));
+    return in.first_field && level == in.first_level ? in.first_field : in.initial;
+  };
+  std::shared_ptr<const core::MetricField> field = field_of(in.first_level);
+  core::Stopwatch run_clock;
+  double last_seconds = 0.0;
 
-  for (int level = 0; level < o.levels; ++level) {
+  for (int level = in.first_level; level < o.levels; ++level) {
+    if (o.time_limit > 0.0 && level > in.first_level) {
+      // The next level costs about its point ratio times the last one.
+      const double predicted = last_seconds * (o.mode == Mode::Uniform ? 4.0 : o.growth);
+      if (run_clock.seconds() + predicted > o.time_limit) {
+        result.stop_reason = "time limit (" + std::to_string(std::llround(run_clock.seconds())) + " s so far, the next level would take about " +
+                             std::to_string(std::llround(predicted)) + " s more; adapt.time_limit = " +
+                             std::to_string(std::llround(o.time_limit)) + " s)";
+        break;
+      }
+    }
     core::Stopwatch total, clock;
     LevelResult r;
     r.level = level;
+    phase(level, "generate");
     generator::GeneratorOptions gopt = in.generator;
     gopt.max_points = std::max(gopt.max_points, o.max_points);
     generator::GeneratedCloud g = generator::generate(domain, *field, gopt);
@@ -70,10 +112,12 @@ AdaptResult run_adaptive(const AdaptInputs& in, const std::function<void(const L
     r.boundary = std::move(g.boundary);
     r.generator = g.summary;
     if (r.cloud.size() > o.max_points && level > 0) {
-      result.stop_reason = "point budget (the next level would have " + std::to_string(r.cloud.size()) + " points)";
+      result.stop_reason = "point budget (level " + std::to_string(level) + " would have " + std::to_string(r.cloud.size()) +
+                           " points, max_points " + std::to_string(o.max_points) + ")";
       break;
     }
 
+    phase(level, "solve");
     clock.restart();
     solver::EstimatedSolution es = solver::solve_and_estimate(r.cloud, in.problem, in.solver, cubic);
     if (!es.solution.summary.converged) {
@@ -113,20 +157,17 @@ AdaptResult run_adaptive(const AdaptInputs& in, const std::function<void(const L
       const double est = o.norm == Norm::Max ? r.est_max : r.est_rms;
       r.effectivity = err > 0.0 ? est / err : 0.0;
     }
-    const bool last = level + 1 == o.levels;
-    const double headline = o.estimator == Estimator::Exact && exact_known ? (o.norm == Norm::Max ? r.err_max : r.err_rms)
-                                                                            : (o.norm == Norm::Max ? r.est_max : r.est_rms);
-    const bool reached = o.target_error > 0.0 && headline <= o.target_error;
-    const double next_points = o.growth * static_cast<double>(n);
+    const std::string stop = stop_after(o, level, n, headline_error(o, exact_known, r.err_max, r.err_rms, r.est_max, r.est_rms));
 
     // The next level's metric.
-    std::vector<core::Metric2> next;
-    if (!last && !reached && o.mode == Mode::Adaptive) {
+    if (stop.empty() && o.mode == Mode::Adaptive) {
+      phase(level, "estimate");
       const std::vector<double>& values = o.estimator == Estimator::Exact && exact_known ? r.exact : r.uh_corrected;
       const solver::StencilBuilder stencils(r.cloud);
       const auto hessians = recover_hessians(r.cloud, stencils, values);
       const auto edges = directional_errors(r.cloud, stencils, hessians, o.anisotropic);
       r.t_estimate += clock.seconds();
+      phase(level, "fit");
       clock.restart();
       // Targets of O(1): divide by the median directional error.
       std::vector<double> all;
@@ -141,11 +182,7 @@ AdaptResult run_adaptive(const AdaptInputs& in, const std::function<void(const L
       fo.anisotropic = o.anisotropic;
       std::vector<core::Metric2> fitted = fit_metrics(r.cloud.uv, targets, fo, r.fit);
       if (!r.fit.usable) {
-        r.t_fit = clock.seconds();
-        r.t_total = total.seconds();
-        on_level(r);
-        result.levels = level + 1;
-        result.stop_reason = "level " + std::to_string(level) + ": the metric fit failed: " + r.fit.message;
+        result.stop_reason = "level " + std::to_string(level) + " failed: the metric fit failed: " + r.fit.message;
         result.failed = true;
         break;
       }
@@ -154,16 +191,17 @@ AdaptResult run_adaptive(const AdaptInputs& in, const std::function<void(const L
       double area_sum = 0.0;
       for (std::size_t i = 0; i < n; ++i) area_sum += area[i] = 1.0 / std::sqrt(r.cloud.metric[i].det());
       for (double& a : area) a *= domain.area() / area_sum;
-      next = lp_normalize(fitted, area, next_points, o.lp);
-      for (auto& m : next) m = clip(m, h_min, h_max, o.max_anisotropy);
+      r.next = lp_normalize(fitted, area, o.growth * static_cast<double>(n), o.lp);
+      for (auto& m : r.next) m = clip(m, h_min, h_max, o.max_anisotropy);
       std::vector<std::pair<int, int>> pairs;
       for (std::size_t i = 0; i < n; ++i)
         for (const auto& [j, t] : edges[i])
           if (static_cast<std::size_t>(j) > i) pairs.emplace_back(static_cast<int>(i), j);
-      gradate(r.cloud.uv, next, pairs, o.gradation);
-      for (const auto& m : next) {
+      gradate(r.cloud.uv, r.next, pairs, o.gradation);
+      for (const auto& m : r.next) {
         const core::Principal p = m.principal();
         if (p.h1 >= 10.0 * p.h2) ++r.anisotropic_nodes;
+        r.max_stretch = std::max(r.max_stretch, p.h1 / p.h2);
       }
       r.t_fit = clock.seconds();
     } else {
@@ -172,36 +210,22 @@ AdaptResult run_adaptive(const AdaptInputs& in, const std::function<void(const L
     r.t_total = total.seconds();
     on_level(r);
     result.levels = level + 1;
+    last_seconds = r.t_total;
     {
-      char line[256];
-      std::snprintf(line, sizeof line, "level %d: %zu points, est_max %.3e%s, alpha_1.1 %.3f, stencils reweighted %zu nonpositive %zu, %.2f s",
+      char line[320];
+      std::snprintf(line, sizeof line, "level %d: %zu points, est_max %.3e%s, alpha_1.1 %.3f, %.2f s (generate %.2f, solve %.2f, estimate %.2f, fit %.2f)",
                     level, n, r.est_max, exact_known ? (", err_max " + std::to_string(r.err_max)).c_str() : "",
-                    r.generator.final_pass().quality.alpha_r, r.solve.stencils_reweighted, r.solve.stencils_nonpositive, r.t_total);
+                    r.generator.final_pass().quality.alpha_r, r.t_total, r.t_generate, r.t_solve, r.t_estimate, r.t_fit);
       log(line);
     }
-    if (reached) {
-      result.stop_reason = "target error reached";
+    if (!stop.empty()) {
+      result.stop_reason = stop;
       break;
     }
-    if (last) {
-      result.stop_reason = "maximum levels";
-      break;
-    }
-    if (next_points > static_cast<double>(o.max_points) && o.mode == Mode::Adaptive) {
-      result.stop_reason = "point budget (the next level would aim at " + std::to_string(std::llround(next_points)) + " points)";
-      break;
-    }
-    if (o.mode == Mode::Uniform) {
-      field = std::make_shared<ScaledField>(in.initial, std::pow(4.0, level + 1));
-      // The uniform level k+1 has about 4x the points of level k.
-      if (4.0 * static_cast<double>(n) > static_cast<double>(o.max_points)) {
-        result.stop_reason = "point budget";
-        break;
-      }
-    } else {
-      field = std::make_shared<core::SmoothBackgroundMesh>(r.cloud.uv, std::move(next));
-    }
+    field = o.mode == Mode::Uniform ? field_of(level + 1)
+                                    : std::make_shared<core::SmoothBackgroundMesh>(r.cloud.uv, std::vector<core::Metric2>(r.next));
   }
+  if (result.stop_reason.empty()) result.stop_reason = "maximum levels";
   return result;
 }
 

@@ -18,7 +18,5 @@ problem:
 adapt:
   levels: 8
   max_points: 60000
-  growth: 2
-  lp: 4
 output:
   dir: out/peak

@@ -364,7 +364,8 @@ class CaseReader {
 
   void read_adapt(const YAML::Node& g) {
     yaml_.expect_map(g, "adapt", {"levels", "target_error", "max_points", "estimator", "norm", "lp", "h_min", "h_max",
-                                  "max_anisotropy", "gradation", "mode", "anisotropic", "growth", "coupling"});
+                                  "max_anisotropy", "gradation", "mode", "anisotropic", "growth", "coupling", "time_limit",
+                                  "baseline"});
     note(g, "adapt");
     case_.has_adapt = true;
     adapt::AdaptOptions& o = case_.adapt;
@@ -396,6 +397,9 @@ class CaseReader {
     if (g["norm"]) o.norm = pick("norm", {"max", "rms"}) == 0 ? adapt::Norm::Max : adapt::Norm::Rms;
     if (g["mode"]) o.mode = pick("mode", {"adaptive", "uniform"}) == 0 ? adapt::Mode::Adaptive : adapt::Mode::Uniform;
     if (g["anisotropic"]) o.anisotropic = yaml_.boolean(g["anisotropic"], "adapt.anisotropic");
+    if (g["baseline"]) case_.adapt_baseline = yaml_.boolean(g["baseline"], "adapt.baseline");
+    if (case_.adapt_baseline && o.mode == adapt::Mode::Uniform)
+      yaml_.fail(g["baseline"], "adapt.baseline", "baseline: true runs the uniform baseline next to an adaptive run; mode is uniform already");
     num("target_error", o.target_error);
     num("lp", o.lp);
     num("h_min", o.h_min);
@@ -404,6 +408,7 @@ class CaseReader {
     num("gradation", o.gradation);
     num("growth", o.growth);
     num("coupling", o.fit.coupling);
+    num("time_limit", o.time_limit);
     if (o.estimator == adapt::Estimator::Exact && !(case_.problem && case_.problem->exact))
       yaml_.fail(g["estimator"], "adapt.estimator", "estimator: exact needs problem.exact");
     const std::string why = o.validate();

@@ -142,15 +142,22 @@ void read_columns(const std::string& path, const std::string& key, const std::ve
 }
 }  // namespace
 
-std::unique_ptr<core::BackgroundMesh> read_background_csv(const std::string& path, const std::string& key) {
-  std::vector<core::Vec2> pts;
-  std::vector<Metric2> ms;
+void read_background_points(const std::string& path, const std::string& key, std::vector<core::Vec2>& points,
+                            std::vector<Metric2>& metrics) {
+  points.clear();
+  metrics.clear();
   read_columns(path, key, {"x", "y", "m11", "m12", "m22"}, [&](const std::vector<double>& v, int line) {
     const std::string why = Metric2::why_not_spd(v[2], v[3], v[4]);
     if (!why.empty()) throw InputError({path, line, 0, key}, why);
-    pts.emplace_back(v[0], v[1]);
-    ms.emplace_back(v[2], v[3], v[4]);
+    points.emplace_back(v[0], v[1]);
+    metrics.emplace_back(v[2], v[3], v[4]);
   });
+}
+
+std::unique_ptr<core::BackgroundMesh> read_background_csv(const std::string& path, const std::string& key) {
+  std::vector<core::Vec2> pts;
+  std::vector<Metric2> ms;
+  read_background_points(path, key, pts, ms);
   return std::make_unique<core::BackgroundMesh>(std::move(pts), std::move(ms));
 }
 

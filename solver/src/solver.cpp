@@ -39,6 +39,7 @@ std::string SolverOptions::validate() const {
     out << "stencil_size = " << stencil_size << " must be in [" << basis_size() + 2 << ", 60] for this basis";
   else if (!(crosswind >= 0.0 && crosswind <= 1.0)) out << "crosswind = " << crosswind << " must be in [0, 1]";
   else if (!(max_condition > 1.0)) out << "max_condition = " << max_condition << " must be > 1";
+  else if (!(weight_width >= 0.0 && weight_width <= 1.0)) out << "weight_width = " << weight_width << " must be in [0, 1]";
   else if (!(tolerance > 0.0 && tolerance < 1.0)) out << "tolerance = " << tolerance << " must be in (0, 1)";
   else if (max_iterations < 1) out << "max_iterations = " << max_iterations << " must be >= 1";
   else if (!(ilut_drop >= 0.0)) out << "ilut_drop = " << ilut_drop << " must be >= 0";
@@ -215,6 +216,14 @@ bool assemble(const core::PointCloud& cloud, const Problem& problem, const Solve
 #pragma omp parallel for schedule(dynamic, 256)
   for (int i = 0; i < n_nodes; ++i) {
     const bool pde_row = d.bc[i] != static_cast<signed char>(BcType::Dirichlet);
+    if (!pde_row) {
+      // A Dirichlet row is u_i = g_i: no derivative weights are needed.
+      weights[i].weights = Eigen::Matrix<double, kDerivatives, Eigen::Dynamic>::Zero(kDerivatives, 1);
+      weights[i].weights(kValue, 0) = 1.0;
+      weights[i].full_rank = true;
+      weights[i].condition = 1.0;
+      continue;
+    }
     ShapeWeights best;
     std::vector<int> best_stencil;
     double best_centre = -INFINITY;
@@ -245,9 +254,12 @@ bool assemble(const core::PointCloud& cloud, const Problem& problem, const Solve
         // bound of the Taylor remainder, sum_j |w_j| |xi_j|^3 (the first term the basis does
         // not reproduce); a Dirichlet row takes the first width.
         const Eigen::Matrix2d L = metric.sqrt().matrix();
+        const double remainder_power = m == 6 ? 3.0 : 4.0;
         double best_bound = INFINITY;
         bool positive = false;
-        for (double width : {0.15, 0.3, 0.5}) {
+        const std::vector<double> widths =
+            options.weight_width > 0.0 ? std::vector<double>{options.weight_width} : std::vector<double>{0.15, 0.3, 0.5};
+        for (double width : widths) {
           ShapeWeights w = wls_weights(pts, metric, m, width);
           if (!w.full_rank || w.condition > options.max_condition) break;  // enlarge instead
           const double centre = pde_row ? laplace_centre(w) : 1.0;
@@ -256,7 +268,7 @@ bool assemble(const core::PointCloud& cloud, const Problem& problem, const Solve
             if (pde_row)
               for (std::size_t j = 1; j < pts.size(); ++j)
                 bound += std::abs(w.weights(kDxx, static_cast<int>(j)) + w.weights(kDyy, static_cast<int>(j))) *
-                         std::pow((L * (pts[j] - pts[0])).norm(), 3);
+                         std::pow((L * (pts[j] - pts[0])).norm(), remainder_power);
             if (!positive || bound < best_bound) {
               best_bound = bound;
               best_centre = centre;
@@ -291,6 +303,7 @@ bool assemble(const core::PointCloud& cloud, const Problem& problem, const Solve
   }
   s.times.add("shape_functions", clock.seconds());
   s.stencil_min = n_nodes > 0 ? 1 << 30 : 0;
+  int first_failed = -1;
   double size_sum = 0.0;
   for (int i = 0; i < n_nodes; ++i) {
     const int size = static_cast<int>(stencils[i].size());
@@ -300,12 +313,13 @@ bool assemble(const core::PointCloud& cloud, const Problem& problem, const Solve
     s.stencils_enlarged += enlarged[i];
     s.stencils_reweighted += repaired[i] == 1;
     s.stencils_nonpositive += repaired[i] == 2;
-    if (!weights[i].full_rank) ++s.stencils_failed;
+    if (!weights[i].full_rank && s.stencils_failed++ == 0) first_failed = i;
     else s.max_condition = std::max(s.max_condition, weights[i].condition);
   }
   s.stencil_mean = n_nodes > 0 ? size_sum / n_nodes : 0.0;
   if (s.stencils_failed > 0 && !tolerate_failed) {
-    s.message = std::to_string(s.stencils_failed) + " stencils are rank deficient even after enlargement";
+    s.message = std::to_string(s.stencils_failed) + " stencils are rank deficient even after enlargement (the first" +
+                at(cloud, static_cast<std::size_t>(first_failed)) + ", " + to_string(cloud.kind[first_failed]) + ")";
     return false;
   }
   sys.n_nodes = n_nodes;

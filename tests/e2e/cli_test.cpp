@@ -248,19 +248,23 @@ INSTANTIATE_TEST_SUITE_P(
                     "edge: e", "geometry.curves[0].edge", "flat domain")),
     bad_case_name);
 
-class CliSolveBadInput : public ::testing::TestWithParam<BadCase> {};
-
-TEST_P(CliSolveBadInput, OneLineExitTwoNoOutput) {
-  const BadCase& bc = GetParam();
-  const auto dir = test::temp_dir(std::string("cli-solve-bad-") + bc.name);
+// `mfp COMMAND case`: exit 2, one line naming file:line, the key and the reason, no output.
+void expect_refused(const std::string& command, const BadCase& bc) {
+  const auto dir = test::temp_dir("cli-" + command + "-bad-" + bc.name);
   const std::string path = test::write_file(dir / "case.yaml", bc.yaml);
-  const CliRun r = run_mfp("solve " + path + " -o " + (dir / "out").string(), dir);
+  const CliRun r = run_mfp(command + " " + path + " -o " + (dir / "out").string(), dir);
   EXPECT_EQ(r.code, 2) << r.err;
   EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
   EXPECT_NE(r.err.find(":" + std::to_string(bc.line) + ":"), std::string::npos) << "line " << bc.line << " in: " << r.err;
   EXPECT_NE(r.err.find(bc.key), std::string::npos) << r.err;
   EXPECT_NE(r.err.find(bc.text), std::string::npos) << r.err;
   EXPECT_FALSE(std::filesystem::exists(dir / "out"));
+}
+
+class CliSolveBadInput : public ::testing::TestWithParam<BadCase> {};
+
+TEST_P(CliSolveBadInput, OneLineExitTwoNoOutput) {
+  expect_refused("solve", GetParam());
 }
 
 INSTANTIATE_TEST_SUITE_P(
@@ -294,6 +298,32 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"stencil-too-small", solve_case(kGoodProblem, "solver: {stencil_size: 5}\n"), 15, "solver.stencil_size",
                 "must be in"},
         BadCase{"unknown-basis", solve_case(kGoodProblem, "solver: {basis: quartic}\n"), 15, "solver.basis", "unknown basis"}),
+    bad_case_name);
+
+class CliAdaptBadInput : public ::testing::TestWithParam<BadCase> {};
+
+TEST_P(CliAdaptBadInput, OneLineExitTwoNoOutput) {
+  expect_refused("adapt", GetParam());
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Adapt, CliAdaptBadInput,
+    ::testing::Values(
+        BadCase{"levels-zero", solve_case(kGoodProblem, "adapt: {levels: 0}\n"), 15, "adapt.levels", "must be >= 1"},
+        BadCase{"h-min-above-h-max", solve_case(kGoodProblem, "adapt: {h_min: 0.2, h_max: 0.1}\n"), 15, "adapt.h_min",
+                "must not exceed h_max"},
+        BadCase{"unknown-estimator", solve_case(kGoodProblem, "adapt: {estimator: residual}\n"), 15, "adapt.estimator",
+                "unknown estimator 'residual'"},
+        BadCase{"unknown-mode", solve_case(kGoodProblem, "adapt: {mode: random}\n"), 15, "adapt.mode", "unknown mode"},
+        BadCase{"lp-zero", solve_case(kGoodProblem, "adapt: {lp: 0}\n"), 15, "adapt.lp", "must be > 0"},
+        BadCase{"gradation-below-one", solve_case(kGoodProblem, "adapt: {gradation: 0.9}\n"), 15, "adapt.gradation", "must be >= 1"},
+        BadCase{"anisotropy-below-one", solve_case(kGoodProblem, "adapt: {max_anisotropy: 0.5}\n"), 15, "adapt.max_anisotropy",
+                "must be >= 1"},
+        BadCase{"negative-time-limit", solve_case(kGoodProblem, "adapt: {time_limit: -1}\n"), 15, "adapt.time_limit", "must be >= 0"},
+        BadCase{"unknown-key", solve_case(kGoodProblem, "adapt: {level: 3}\n"), 15, "adapt.level", "unknown key"},
+        BadCase{"baseline-of-uniform", solve_case(kGoodProblem, "adapt: {mode: uniform, baseline: true}\n"), 15, "adapt.baseline",
+                "mode is uniform already"},
+        BadCase{"no-problem", solve_case("", "adapt: {levels: 2}\n"), 1, "problem", "needs a problem section"}),
     bad_case_name);
 
 TEST(CliSolve, WritesSolutionColumnsAndErrors) {
@@ -333,45 +363,136 @@ TEST(CliSolve, SameResultsOnOneAndTwoThreads) {
 namespace mfp {
 namespace {
 
-TEST(CliAdapt, SmallAdaptiveRunWritesLevelsAndAFallingConvergenceTable) {
-  const auto dir = test::temp_dir("cli-adapt");
+std::string small_lshape(int levels) {
   std::string text = slurp(test::source_path("cases/benchmarks/lshape.yaml"));
-  text.replace(text.find("levels: 8"), 9, "levels: 4");
-  const std::string path = test::write_file(dir / "lshape.yaml", text);
-  const CliRun r = run_mfp("adapt " + path + " -o " + (dir / "out").string(), dir);
-  ASSERT_EQ(r.code, 0) << r.err;
-  EXPECT_NE(r.out.find("stopped: maximum levels"), std::string::npos) << r.out;
-  for (int level = 0; level < 4; ++level) {
-    const auto d = dir / "out" / ("level-0" + std::to_string(level));
-    for (const char* f : {"cloud.csv", "cloud.vtu", "cloud.svg"}) EXPECT_TRUE(std::filesystem::exists(d / f)) << d / f;
-  }
-  std::ifstream csv(dir / "out" / "convergence.csv");
-  std::string header;
-  std::getline(csv, header);
-  EXPECT_EQ(header,
-            "level,points,err_max,err_rms,est_max,effectivity,alpha_1.1,nc_mean,t_generate,t_solve,t_estimate,t_fit,t_total");
-  std::vector<double> points, err;
-  for (std::string line; std::getline(csv, line);) {
+  text.replace(text.find("levels: 8"), 9, "levels: " + std::to_string(levels));
+  return text;
+}
+
+std::vector<std::vector<std::string>> csv_rows(const std::filesystem::path& path, std::string* header = nullptr) {
+  std::ifstream csv(path);
+  std::string line;
+  std::getline(csv, line);
+  if (header) *header = line;
+  std::vector<std::vector<std::string>> rows;
+  while (std::getline(csv, line)) {
     std::stringstream row(line);
     std::vector<std::string> f;
     for (std::string v; std::getline(row, v, ',');) f.push_back(v);
-    ASSERT_EQ(f.size(), 13u) << line;
+    rows.push_back(std::move(f));
+  }
+  return rows;
+}
+
+TEST(CliAdapt, SmallAdaptiveRunWritesLevelsAndAFallingConvergenceTable) {
+  const auto dir = test::temp_dir("cli-adapt");
+  const std::string path = test::write_file(dir / "lshape.yaml", small_lshape(4));
+  const CliRun r = run_mfp("adapt " + path + " -o " + (dir / "out").string() + " --baseline", dir);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("stopped: maximum levels"), std::string::npos) << r.out;
+  for (const auto& run : {dir / "out", dir / "out" / "uniform"})
+    for (int level = 0; level < 4; ++level) {
+      const auto d = run / ("level-0" + std::to_string(level));
+      for (const char* f : {"cloud.csv", "cloud.vtu", "cloud.svg", "level.json"}) EXPECT_TRUE(std::filesystem::exists(d / f)) << d / f;
+      // The adaptive levels but the last carry the next level's metrics.
+      EXPECT_EQ(std::filesystem::exists(d / "background.csv"), run == dir / "out" && level < 3) << d;
+    }
+  std::string header;
+  const auto rows = csv_rows(dir / "out" / "convergence.csv", &header);
+  const std::string documented =
+      "level,points,err_max,err_rms,est_max,effectivity,alpha_1.1,nc_mean,t_generate,t_solve,t_estimate,t_fit,t_total";
+  EXPECT_EQ(header.substr(0, documented.size()), documented);
+  std::vector<double> points, err;
+  for (const auto& f : rows) {
+    ASSERT_GE(f.size(), 13u);
     points.push_back(std::stod(f[1]));
     err.push_back(std::stod(f[2]));
+    const double effectivity = std::stod(f[5]);
+    EXPECT_NEAR(effectivity, std::stod(f[4]) / std::stod(f[2]), 1e-12 * effectivity);
   }
   ASSERT_EQ(points.size(), 4u);
   for (std::size_t k = 1; k < points.size(); ++k) EXPECT_GT(points[k], points[k - 1]);
   EXPECT_LT(err.back(), 0.5 * err.front());
+  // The cloud of a level has the solution columns and as many rows as its points.
+  std::string cloud_header;
+  const auto cloud = csv_rows(dir / "out" / "level-02" / "cloud.csv", &cloud_header);
+  EXPECT_EQ(cloud.size(), static_cast<std::size_t>(points[2]));
+  EXPECT_NE(cloud_header.find(",uh,uexact,err,est,"), std::string::npos) << cloud_header;
+  // The report: both runs, the log-log plot, a cloud per level, the distributions.
+  const std::string report = slurp(dir / "out" / "report.html");
+  EXPECT_NE(report.find("adaptive (rate"), std::string::npos);
+  EXPECT_NE(report.find("uniform (rate"), std::string::npos);
+  EXPECT_NE(report.find("uniform/level-03/cloud.svg"), std::string::npos);
+  EXPECT_NE(report.find("\"level-03/cloud.svg"), std::string::npos);
+  EXPECT_NE(report.find("NC_1.1 of interior nodes"), std::string::npos);
+  EXPECT_NE(report.find("alpha_1.1 of interior nodes"), std::string::npos);
 
-  // mfp compare reads the table back: one row per level and a fitted rate.
-  const CliRun c = run_mfp("compare " + (dir / "out").string() + " " + (dir / "out").string(), dir);
+  // mfp compare reads the tables back: one row per level, a fitted rate, one plot.
+  const CliRun c = run_mfp("compare " + (dir / "out").string() + " " + (dir / "out" / "uniform").string() + " -o " +
+                               (dir / "compare.svg").string(),
+                           dir);
   ASSERT_EQ(c.code, 0) << c.err;
   EXPECT_NE(c.out.find("rate"), std::string::npos) << c.out;
   EXPECT_NE(c.out.find(std::to_string(static_cast<long>(points.back()))), std::string::npos) << c.out;
+  EXPECT_NE(slurp(dir / "compare.svg").find("<polyline"), std::string::npos);
   const CliRun missing = run_mfp("compare " + (dir / "nowhere").string(), dir);
   EXPECT_EQ(missing.code, 2);
   EXPECT_EQ(std::count(missing.err.begin(), missing.err.end(), '\n'), 1) << missing.err;
   EXPECT_NE(missing.err.find("convergence.csv"), std::string::npos) << missing.err;
+}
+
+TEST(CliAdapt, ResumeAfterAnIncompleteLevelGivesTheUninterruptedResults) {
+  const auto dir = test::temp_dir("cli-adapt-resume");
+  const std::string path = test::write_file(dir / "lshape.yaml", small_lshape(4));
+  ASSERT_EQ(run_mfp("adapt " + path + " -o " + (dir / "full").string(), dir).code, 0);
+  ASSERT_EQ(run_mfp("adapt " + path + " -o " + (dir / "cut").string(), dir).code, 0);
+  // A run cut during level 2: its level.json (written last) and everything after are missing.
+  std::filesystem::remove(dir / "cut" / "level-02" / "level.json");
+  std::filesystem::remove_all(dir / "cut" / "level-03");
+  const CliRun r = run_mfp("adapt " + path + " -o " + (dir / "cut").string() + " --resume", dir);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("resuming after level 1"), std::string::npos) << r.out;
+  for (const char* level : {"level-00", "level-01", "level-02", "level-03"})
+    EXPECT_EQ(slurp(dir / "cut" / level / "cloud.csv"), slurp(dir / "full" / level / "cloud.csv")) << level;
+  // The tables agree but for the timings (columns 8 to 12).
+  const auto a = csv_rows(dir / "full" / "convergence.csv"), b = csv_rows(dir / "cut" / "convergence.csv");
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t k = 0; k < a.size(); ++k)
+    for (std::size_t c = 0; c < 8; ++c) EXPECT_EQ(a[k][c], b[k][c]) << "row " << k << " column " << c;
+  // Resuming a finished run runs nothing; resuming with another case is refused.
+  const CliRun again = run_mfp("adapt " + path + " -o " + (dir / "cut").string() + " --resume", dir);
+  ASSERT_EQ(again.code, 0) << again.err;
+  EXPECT_EQ(again.out.find("adaptive: level"), std::string::npos) << again.out;
+  const std::string other = test::write_file(dir / "other.yaml", small_lshape(5));
+  const CliRun refused = run_mfp("adapt " + other + " -o " + (dir / "cut").string() + " --resume", dir);
+  EXPECT_EQ(refused.code, 2);
+  EXPECT_NE(refused.err.find("another case file"), std::string::npos) << refused.err;
+  EXPECT_EQ(std::count(refused.err.begin(), refused.err.end(), '\n'), 1) << refused.err;
+}
+
+TEST(CliBench, AdaptiveCasesGetTheAdaptiveAgainstUniformTable) {
+  const auto dir = test::temp_dir("cli-bench-adapt");
+  const std::string path = test::write_file(dir / "lshape.yaml", small_lshape(3));
+  const CliRun r = run_mfp("bench " + path + " -o " + (dir / "out").string(), dir);
+  ASSERT_EQ(r.code, 0) << r.err;
+  std::istringstream in(r.out);
+  std::string line;
+  std::set<std::string> modes;
+  while (std::getline(in, line)) {
+    std::istringstream row(line);
+    std::string name, mode, eff, range;
+    double levels = 0, points = 0, err = 0, rate = 0, t = -1;
+    if (!(row >> name >> mode >> levels >> points >> err >> rate >> eff >> range >> t)) continue;
+    modes.insert(mode);
+    EXPECT_EQ(name, "lshape");
+    EXPECT_EQ(levels, 3);
+    EXPECT_GT(points, 345);
+    EXPECT_LT(err, 1.6e-2);
+    EXPECT_GT(rate, 0.0);
+  }
+  EXPECT_EQ(modes, (std::set<std::string>{"adaptive", "uniform"})) << r.out;
+  EXPECT_TRUE(std::filesystem::exists(dir / "out" / "lshape" / "report.html"));
+  EXPECT_TRUE(std::filesystem::exists(dir / "out" / "lshape" / "uniform" / "convergence.csv"));
 }
 
 TEST(CliBench, PrintsTheTable2RowOfEveryCaseAndWritesTheirClouds) {

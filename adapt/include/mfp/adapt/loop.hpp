@@ -25,7 +25,7 @@ struct AdaptOptions {
   std::size_t max_points = 200'000;  // stop before a level would exceed this many points
   Estimator estimator = Estimator::Recovery;
   Norm norm = Norm::Max;          // the norm of the stopping test and of the report's headline error
-  double lp = 4.0;                // p of the Lp-optimal normalisation (> 0)
+  double lp = 1.0;                // p of the Lp-optimal normalisation (> 0)
   double h_min = 0.0;             // smallest spacing (0: 1e-5 x model size)
   double h_max = 0.0;             // largest spacing (0: 0.1 x model size)
   double max_anisotropy = 100.0;  // largest h1 / h2 (>= 1)
@@ -33,6 +33,7 @@ struct AdaptOptions {
   double growth = 2.0;            // target point count of level k+1 = growth x points of level k (> 1)
   Mode mode = Mode::Adaptive;     // uniform: the case's spacing halved at every level
   bool anisotropic = true;        // false: isotropic metrics
+  double time_limit = 0.0;        // seconds; 0: none. No level starts that would end past it
   FitOptions fit;
 
   std::string validate() const;
@@ -56,7 +57,9 @@ struct LevelResult {
   double effectivity = 0.0;                     // est / err in the chosen norm
   double t_generate = 0.0, t_solve = 0.0, t_estimate = 0.0, t_fit = 0.0, t_total = 0.0;
   FitSummary fit;
-  std::size_t anisotropic_nodes = 0;            // fitted metrics with h1/h2 >= 10
+  std::vector<core::Metric2> next;              // the next level's metrics at the nodes (empty at the last level)
+  std::size_t anisotropic_nodes = 0;            // next-level metrics with h1/h2 >= 10
+  double max_stretch = 1.0;                     // largest h1/h2 of the next-level metrics
 };
 
 struct AdaptInputs {
@@ -66,7 +69,21 @@ struct AdaptInputs {
   solver::Problem problem;
   solver::SolverOptions solver;
   AdaptOptions adapt;
+  // Resuming: the first level to run and its metric (the background of the last completed
+  // level); first_field may be empty in uniform mode and at level 0.
+  int first_level = 0;
+  std::shared_ptr<const core::MetricField> first_field;
+  // Called as each phase starts ("generate", "solve", "estimate", "fit"), for progress display.
+  std::function<void(int level, const char* phase)> on_phase;
 };
+
+// The error the stopping test and the headline use: the estimate in the chosen norm, or
+// the true error with estimator exact.
+double headline_error(const AdaptOptions& o, bool exact_known, double err_max, double err_rms, double est_max, double est_rms);
+
+// Why the run stops after a completed level, or "" to go on: "target error reached",
+// "maximum levels", "point budget (...)". The same test decides where --resume continues.
+std::string stop_after(const AdaptOptions& o, int level, std::size_t points, double headline);
 
 struct AdaptResult {
   int levels = 0;

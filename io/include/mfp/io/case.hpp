@@ -56,6 +56,7 @@ struct Case {
   std::optional<ProblemSpec> problem;
   solver::SolverOptions solver;
   adapt::AdaptOptions adapt;
+  bool adapt_baseline = false;  // adapt.baseline: also run the uniform baseline (into DIR/uniform)
   bool has_adapt = false;
   std::string output_dir;
   // Where each key that was read stands in the file.

@@ -60,6 +60,9 @@ struct SolverOptions {
   // A stencil whose scaled least-squares matrix has a larger condition number is enlarged
   // (by half its size, at most three times).
   double max_condition = 1e6;
+  // Width of the WLS weight (c / dm, shape_functions.hpp). 0: for each PDE row, the width of
+  // 0.15, 0.3 and 0.5 with a positive -Laplace centre and the smallest Taylor-remainder bound.
+  double weight_width = 0.0;  // 0 or in (0, 1]
   // Iterative solver: relative residual and iteration cap.
   double tolerance = 1e-10;
   int max_iterations = 5000;

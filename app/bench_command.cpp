@@ -1,0 +1,131 @@
+// mfp bench: the paper's Table 2 for generator cases, and the adaptive-against-uniform
+// table for cases with a problem and an adapt section.
+#include "adapt_run.hpp"
+#include "commands.hpp"
+
+#include "mfp/core/error.hpp"
+#include "mfp/io/plot.hpp"
+#include "mfp/io/writers.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+
+namespace mfp::app {
+
+namespace fs = std::filesystem;
+using core::InputError;
+
+namespace {
+
+// The paper's Table 2 for every case: nodes, alpha_1.1, mean NC_1.1, % of interior nodes
+// with alpha >= 0.6 and with NC_1.1 in [2, 6], generation time.
+int run_table2(const std::vector<std::string>& files, const std::string& root) {
+  std::printf("%-14s %7s %8s %9s %11s %13s %18s %9s\n", "case", "patches", "nodes", "alpha_1.1", "mean NC_1.1", "alpha>=0.6 [%]",
+              "NC_1.1 in [2,6] [%]", "time [s]");
+  int failures = 0;
+  for (const std::string& f : files) {
+    try {
+      Loaded l = load(f);
+      const Generated g = generate_and_write(l, (std::filesystem::path(root) / l.c.name).string());
+      std::printf("%-14s %7zu %8zu %9.3f %11.2f %13.1f %18.1f %9.2f\n", l.c.name.c_str(), g.patches, g.points, g.quality.alpha_r,
+                  g.quality.nc_mean, 100.0 * g.quality.fraction_alpha_06, 100.0 * g.quality.fraction_nc_2_6, g.seconds);
+      std::fflush(stdout);
+    } catch (const InputError& e) {
+      std::fprintf(stderr, "mfp: %s\n", e.what());
+      ++failures;
+    }
+  }
+  std::printf("(interior nodes; measured with r = 1.1 in each case's metric; clouds in %s/<case>/)\n", root.c_str());
+  return failures > 0 ? 2 : 0;
+}
+
+
+// Every adaptive case adaptively and uniformly: levels, final points, final max error (the
+// estimate without an exact solution), rate over the last four levels, the effectivity
+// over the last four levels (mean, min-max) and the wall time.
+int run_adaptive_table(const std::vector<std::string>& files, const std::string& root) {
+  std::printf("%-20s %-9s %6s %12s %15s %6s %17s %21s %9s\n", "case", "mode", "levels", "final points", "final err_max", "rate",
+              "mean effectivity", "effectivity range", "time [s]");
+  int failures = 0;
+  for (const std::string& f : files) {
+    try {
+      Loaded l = load(f);
+      const solver::Problem problem = io::make_problem(l.c, l.domain.size());
+      const fs::path dir = fs::path(root) / l.c.name;
+      std::vector<io::ReportRun> report;
+      for (adapt::Mode mode : {adapt::Mode::Adaptive, adapt::Mode::Uniform}) {
+        adapt::AdaptOptions o = l.c.adapt;
+        o.mode = mode;
+        const bool uniform = mode == adapt::Mode::Uniform;
+        const std::string label = uniform ? "uniform" : "adaptive";
+        RunOutcome run;
+        try {
+          run = adapt_run(l, problem, o, uniform ? dir / "uniform" : dir, false, l.c.name + " " + label, false);
+        } catch (const InputError& e) {
+          throw l.c.locate(e);
+        }
+        report.push_back({label, uniform ? "uniform" : "", run.levels});
+        const auto& last = run.levels.back();
+        double mean = 0.0, lo = INFINITY, hi = 0.0;
+        const std::size_t k0 = run.levels.size() - std::min<std::size_t>(4, run.levels.size());
+        for (std::size_t k = k0; k < run.levels.size(); ++k) {
+          mean += run.levels[k].effectivity;
+          lo = std::min(lo, run.levels[k].effectivity);
+          hi = std::max(hi, run.levels[k].effectivity);
+        }
+        mean /= static_cast<double>(run.levels.size() - k0);
+        char range[40] = "-", mean_s[16] = "-";
+        if (last.exact) {
+          std::snprintf(range, sizeof range, "%.2f-%.2f", lo, hi);
+          std::snprintf(mean_s, sizeof mean_s, "%.2f", mean);
+        }
+        std::printf("%-20s %-9s %6zu %12zu %15.3e %6.2f %17s %21s %9.1f%s\n", l.c.name.c_str(), label.c_str(), run.levels.size(),
+                    last.points, last.exact ? last.err_max : last.est_max, -io::loglog_slope(points_error(run.levels), 4), mean_s,
+                    range, run.seconds, run.failed ? "  FAILED" : "");
+        std::fflush(stdout);
+        if (run.failed) {
+          std::fprintf(stderr, "mfp: %s: %s\n", f.c_str(), run.stop_reason.c_str());
+          ++failures;
+        }
+      }
+      io::OutputSet out(dir);
+      out.add("report.html", io::adapt_report_html(l.c.name, report));
+      out.commit();
+    } catch (const InputError& e) {
+      std::fprintf(stderr, "mfp: %s\n", e.what());
+      ++failures;
+    }
+  }
+  std::printf("(error ~ points^-rate over the last 4 levels; effectivity = est_max / err_max over the last 4 levels; runs and "
+              "reports in %s/<case>/)\n", root.c_str());
+  return failures > 0 ? 3 : 0;
+}
+
+}  // namespace
+
+int run_bench(const std::vector<std::string>& paths, const std::string& out_dir) {
+  const std::vector<std::string> files = case_files(paths);
+  const std::string root = out_dir.empty() ? std::string("out/bench") : out_dir;
+  std::vector<std::string> generation, adaptive;
+  for (const std::string& f : files) {
+    // A case with a problem and an adapt section is an adaptive benchmark.
+    bool is_adaptive = false;
+    try {
+      const io::Case c = io::read_case(f);
+      is_adaptive = c.problem && c.has_adapt && !c.model;
+    } catch (const InputError&) {
+      // Reported by the table that loads it.
+    }
+    (is_adaptive ? adaptive : generation).push_back(f);
+  }
+  int code = 0;
+  if (!generation.empty()) code = std::max(code, run_table2(generation, root));
+  if (!adaptive.empty()) {
+    if (!generation.empty()) std::printf("\n");
+    code = std::max(code, run_adaptive_table(adaptive, root));
+  }
+  return code;
+}
+
+}  // namespace mfp::app

@@ -1,0 +1,49 @@
+// The commands of the mfp command line (main.cpp parses, these run). Each throws
+// core::InputError for bad input (main prints it on one line and exits 2) and returns the
+// exit code otherwise: 0 success, 3 a numerical failure.
+#pragma once
+
+#include "mfp/generator/generator.hpp"
+#include "mfp/io/case.hpp"
+
+#include <string>
+#include <vector>
+
+namespace mfp::app {
+
+struct Loaded {
+  io::Case c;
+  generator::Domain domain;
+};
+
+// Reads and validates a case file (and builds its flat domain).
+Loaded load(const std::string& path);
+
+// One generated case, written to its folder: what `generate` prints and `bench` tabulates.
+struct Generated {
+  std::string brief;  // the generator's one-line report
+  std::size_t points = 0, patches = 1;
+  generator::QualityStats quality;
+  double seconds = 0.0;
+};
+Generated generate_and_write(const Loaded& l, const std::string& dir);
+generator::GeneratedCloud generate_cloud(const Loaded& l);
+
+// The case files named on the command line: files as given, folders by their *.yaml
+// entries in name order.
+std::vector<std::string> case_files(const std::vector<std::string>& paths);
+
+int run_check(const std::string& path);
+int run_generate(const std::string& path, const std::string& out_dir);
+int run_solve(const std::string& path, const std::string& out_dir);
+
+struct AdaptFlags {
+  bool resume = false;    // --resume: continue after the last complete level
+  bool baseline = false;  // --baseline: also run the uniform baseline (as adapt.baseline: true)
+  bool progress = true;   // a progress line on stderr when it is a terminal
+};
+int run_adapt(const std::string& path, const std::string& out_dir, const AdaptFlags& flags);
+int run_compare(const std::vector<std::string>& dirs, const std::string& plot_path);
+int run_bench(const std::vector<std::string>& paths, const std::string& out_dir);
+
+}  // namespace mfp::app
