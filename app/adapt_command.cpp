@@ -107,7 +107,7 @@ void Progress::clear() {
 }
 
 RunOutcome adapt_run(const Loaded& l, const solver::Problem& problem, adapt::AdaptOptions options, const fs::path& dir,
-                     bool resume, const std::string& label, bool progress_bar) {
+                     bool resume, const std::string& label, bool progress_bar, bool level_lines) {
   RunOutcome out;
   core::Stopwatch clock;
   const bool exact = static_cast<bool>(problem.exact);
@@ -201,6 +201,7 @@ RunOutcome adapt_run(const Loaded& l, const solver::Problem& problem, adapt::Ada
     table.commit();
   };
   adapt::AdaptResult result = adapt::run_adaptive(in, on_level, [&](const std::string& line) {
+    if (!level_lines) return;
     progress.clear();
     std::printf("%s: %s\n", label.c_str(), line.c_str());
     std::fflush(stdout);

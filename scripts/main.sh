@@ -4,4 +4,4 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/build.sh
-./build/app/mfp adapt cases/benchmarks/lshape.yaml -o out/lshape
+./build/app/mfp adapt cases/benchmarks/lshape.yaml -o out/lshape --baseline

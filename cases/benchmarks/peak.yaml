@@ -18,5 +18,9 @@ problem:
 adapt:
   levels: 8
   max_points: 60000
+  # The peak's error is global (pollution from the flanks): the L1-optimal scaling spreads
+  # the points more evenly than the default lp = 4 and reaches a lower max error
+  # (docs/adapt.md, "Choosing lp").
+  lp: 1
 output:
   dir: out/peak

@@ -326,7 +326,8 @@ class CaseReader {
 
   void read_solver(const YAML::Node& g) {
     yaml_.expect_map(g, "solver", {"stencil_size", "basis", "linear_solver", "stabilization", "max_condition",
-                                   "tolerance", "max_iterations", "direct_limit", "crosswind", "ilut_drop", "ilut_fill"});
+                                   "tolerance", "max_iterations", "direct_limit", "crosswind", "ilut_drop", "ilut_fill",
+                                   "weight_width"});
     note(g, "solver");
     solver::SolverOptions& o = case_.solver;
     auto choice = [&](const char* k, std::initializer_list<const char*> names) -> int {
@@ -352,6 +353,7 @@ class CaseReader {
     if (g["max_condition"]) o.max_condition = yaml_.number(g["max_condition"], "solver.max_condition");
     if (g["tolerance"]) o.tolerance = yaml_.number(g["tolerance"], "solver.tolerance");
     if (g["crosswind"]) o.crosswind = yaml_.number(g["crosswind"], "solver.crosswind");
+    if (g["weight_width"]) o.weight_width = yaml_.number(g["weight_width"], "solver.weight_width");
     if (g["ilut_drop"]) o.ilut_drop = yaml_.number(g["ilut_drop"], "solver.ilut_drop");
     if (g["ilut_fill"]) o.ilut_fill = static_cast<int>(yaml_.integer(g["ilut_fill"], "solver.ilut_fill"));
     const std::string why = o.validate();
