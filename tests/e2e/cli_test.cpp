@@ -470,6 +470,19 @@ TEST(CliAdapt, ResumeAfterAnIncompleteLevelGivesTheUninterruptedResults) {
   EXPECT_EQ(std::count(refused.err.begin(), refused.err.end(), '\n'), 1) << refused.err;
 }
 
+TEST(CliAdapt, TimeLimitStopsBeforeALevelThatWouldPassIt) {
+  const auto dir = test::temp_dir("cli-adapt-time");
+  std::string text = small_lshape(4);
+  text.replace(text.find("max_points: 60000"), 17, "max_points: 60000\n  time_limit: 0.001");
+  const std::string path = test::write_file(dir / "lshape.yaml", text);
+  const CliRun r = run_mfp("adapt " + path + " -o " + (dir / "out").string(), dir);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("stopped: time limit"), std::string::npos) << r.out;
+  EXPECT_TRUE(std::filesystem::exists(dir / "out" / "level-00" / "level.json"));
+  EXPECT_FALSE(std::filesystem::exists(dir / "out" / "level-01"));
+  EXPECT_EQ(csv_rows(dir / "out" / "convergence.csv").size(), 1u);
+}
+
 TEST(CliBench, AdaptiveCasesGetTheAdaptiveAgainstUniformTable) {
   const auto dir = test::temp_dir("cli-bench-adapt");
   const std::string path = test::write_file(dir / "lshape.yaml", small_lshape(3));
