@@ -174,6 +174,13 @@ RunOutcome adapt_run(const Loaded& l, const solver::Problem& problem, adapt::Ada
 
   Progress progress(progress_bar, label, options.levels);
   in.on_phase = [&](int level, const char* name) { progress.phase(level, name); };
+  auto write_tables = [&] {
+    io::OutputSet table(dir);
+    table.add("convergence.csv", io::convergence_csv(out.levels));
+    table.add("report.html", io::adapt_report_html(l.c.name, {{label, "", out.levels}}));
+    table.commit();
+  };
+  bool ran_a_level = false;
   auto on_level = [&](const adapt::LevelResult& r) {
     std::vector<double> err;
     io::NodeColumns columns{{"uh", &r.uh}};
@@ -195,10 +202,8 @@ RunOutcome adapt_run(const Loaded& l, const solver::Problem& problem, adapt::Ada
     level.add("level.json", io::to_json(record).dump(2) + "\n");  // last: it marks the level complete
     level.commit();
     out.levels.push_back(record);
-    io::OutputSet table(dir);
-    table.add("convergence.csv", io::convergence_csv(out.levels));
-    table.add("report.html", io::adapt_report_html(l.c.name, {{label, "", out.levels}}));
-    table.commit();
+    write_tables();
+    ran_a_level = true;
   };
   adapt::AdaptResult result = adapt::run_adaptive(in, on_level, [&](const std::string& line) {
     if (!level_lines) return;
@@ -210,13 +215,8 @@ RunOutcome adapt_run(const Loaded& l, const solver::Problem& problem, adapt::Ada
   out.stop_reason = result.stop_reason;
   out.failed = result.failed;
   out.seconds = clock.seconds();
-  if (!out.levels.empty()) {
-    // The tables again (a resumed run that ran no level still gets them).
-    io::OutputSet table(dir);
-    table.add("convergence.csv", io::convergence_csv(out.levels));
-    table.add("report.html", io::adapt_report_html(l.c.name, {{label, "", out.levels}}));
-    table.commit();
-  }
+  // A resumed run that ran no new level (its first stopped at once) still gets its tables.
+  if (!ran_a_level && !out.levels.empty()) write_tables();
   return out;
 }
 

@@ -215,8 +215,7 @@ bool assemble(const core::PointCloud& cloud, const Problem& problem, const Solve
   std::vector<char> repaired(n_nodes, 0);
 #pragma omp parallel for schedule(dynamic, 256)
   for (int i = 0; i < n_nodes; ++i) {
-    const bool pde_row = d.bc[i] != static_cast<signed char>(BcType::Dirichlet);
-    if (!pde_row) {
+    if (d.bc[i] == static_cast<signed char>(BcType::Dirichlet)) {
       // A Dirichlet row is u_i = g_i: no derivative weights are needed.
       weights[i].weights = Eigen::Matrix<double, kDerivatives, Eigen::Dynamic>::Zero(kDerivatives, 1);
       weights[i].weights(kValue, 0) = 1.0;
@@ -234,7 +233,6 @@ bool assemble(const core::PointCloud& cloud, const Problem& problem, const Solve
     for (int frame = 0; frame < 2 && !done; ++frame) {
       core::Metric2 metric = cloud.metric[i];
       if (frame == 1) {
-        if (!pde_row) break;
         const std::vector<int> near = builder.build(i, 7, core::Metric2());
         double far = 0.0;
         for (int j : near) far = std::max(far, (cloud.uv[j] - cloud.uv[i]).norm());
@@ -251,8 +249,8 @@ bool assemble(const core::PointCloud& cloud, const Problem& problem, const Solve
         pts.reserve(stencils[i].size());
         for (int j : stencils[i]) pts.push_back(position(j));
         // Of the weight widths whose -Laplace centre is positive, the one with the smallest
-        // bound of the Taylor remainder, sum_j |w_j| |xi_j|^3 (the first term the basis does
-        // not reproduce); a Dirichlet row takes the first width.
+        // bound of the Taylor remainder, sum_j |w_j| |xi_j|^p (the first term the basis does
+        // not reproduce: p = 3 quadratic, 4 cubic).
         const Eigen::Matrix2d L = metric.sqrt().matrix();
         const double remainder_power = m == 6 ? 3.0 : 4.0;
         double best_bound = INFINITY;
@@ -262,13 +260,12 @@ bool assemble(const core::PointCloud& cloud, const Problem& problem, const Solve
         for (double width : widths) {
           ShapeWeights w = wls_weights(pts, metric, m, width);
           if (!w.full_rank || w.condition > options.max_condition) break;  // enlarge instead
-          const double centre = pde_row ? laplace_centre(w) : 1.0;
+          const double centre = laplace_centre(w);
           if (centre > 0.0) {
             double bound = 0.0;
-            if (pde_row)
-              for (std::size_t j = 1; j < pts.size(); ++j)
-                bound += std::abs(w.weights(kDxx, static_cast<int>(j)) + w.weights(kDyy, static_cast<int>(j))) *
-                         std::pow((L * (pts[j] - pts[0])).norm(), remainder_power);
+            for (std::size_t j = 1; j < pts.size(); ++j)
+              bound += std::abs(w.weights(kDxx, static_cast<int>(j)) + w.weights(kDyy, static_cast<int>(j))) *
+                       std::pow((L * (pts[j] - pts[0])).norm(), remainder_power);
             if (!positive || bound < best_bound) {
               best_bound = bound;
               best_centre = centre;
@@ -276,7 +273,6 @@ bool assemble(const core::PointCloud& cloud, const Problem& problem, const Solve
               best_stencil = stencils[i];
             }
             positive = true;
-            if (!pde_row) break;
           } else if (!positive && centre > best_centre) {
             best_centre = centre;
             best = std::move(w);
@@ -290,7 +286,7 @@ bool assemble(const core::PointCloud& cloud, const Problem& problem, const Solve
         if (attempt > 0 && !done) enlarged[i] = 1;
       }
     }
-    if (!best_stencil.empty() && best_centre <= 0.0 && pde_row) repaired[i] = 2;
+    if (!best_stencil.empty() && best_centre <= 0.0) repaired[i] = 2;
     if (best_stencil.empty()) {
       // Every attempt was rank deficient: keep the last, reported as failed below.
       std::vector<Vec2> pts;
@@ -313,8 +309,12 @@ bool assemble(const core::PointCloud& cloud, const Problem& problem, const Solve
     s.stencils_enlarged += enlarged[i];
     s.stencils_reweighted += repaired[i] == 1;
     s.stencils_nonpositive += repaired[i] == 2;
-    if (!weights[i].full_rank && s.stencils_failed++ == 0) first_failed = i;
-    else s.max_condition = std::max(s.max_condition, weights[i].condition);
+    if (weights[i].full_rank) {
+      s.max_condition = std::max(s.max_condition, weights[i].condition);
+    } else {
+      if (s.stencils_failed == 0) first_failed = i;
+      ++s.stencils_failed;
+    }
   }
   s.stencil_mean = n_nodes > 0 ? size_sum / n_nodes : 0.0;
   if (s.stencils_failed > 0 && !tolerate_failed) {
