@@ -15,7 +15,9 @@ Metric2 absolute(const Eigen::Matrix2d& h, double floor) {
 }
 
 std::vector<Metric2> lp_normalize(const std::vector<Metric2>& m, const std::vector<double>& area, double target, double p) {
-  const double e_int = p / (2.0 * p + 2.0), e_loc = -1.0 / (2.0 * p + 2.0);
+  // p = inf is the limit: integrand det^(1/2), no local det factor (M = c |H|).
+  const bool inf = std::isinf(p);
+  const double e_int = inf ? 0.5 : p / (2.0 * p + 2.0), e_loc = inf ? 0.0 : -1.0 / (2.0 * p + 2.0);
   double integral = 0.0;
   for (std::size_t i = 0; i < m.size(); ++i) integral += std::pow(m[i].det(), e_int) * area[i];
   std::vector<Metric2> out(m.size());

@@ -19,5 +19,9 @@ problem:
 adapt:
   levels: 8
   max_points: 60000
+  # The max error sits at the nodes next to the re-entrant corner and falls as h_corner^(2/3);
+  # the L-infinity-optimal scaling (h ~ r^(2/3)) refines the corner fastest and gives the
+  # rate N^-1 in theory; finite p leaves the corner under-refined (docs/adapt.md, "Choosing lp").
+  lp: inf
 output:
   dir: out/lshape

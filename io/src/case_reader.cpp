@@ -9,6 +9,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <limits>
 #include <map>
 #include <numbers>
 #include <set>
@@ -403,7 +404,15 @@ class CaseReader {
     if (case_.adapt_baseline && o.mode == adapt::Mode::Uniform)
       yaml_.fail(g["baseline"], "adapt.baseline", "baseline: true runs the uniform baseline next to an adaptive run; mode is uniform already");
     num("target_error", o.target_error);
-    num("lp", o.lp);
+    if (g["lp"]) {
+      // lp: inf is the L-infinity limit of the normalisation (docs/adapt.md, "Choosing lp").
+      note(g["lp"], "adapt.lp");
+      const YAML::Node n = g["lp"];
+      if (n.IsScalar() && (n.Scalar() == "inf" || n.Scalar() == ".inf" || n.Scalar() == "infinity"))
+        o.lp = std::numeric_limits<double>::infinity();
+      else
+        o.lp = yaml_.number(n, "adapt.lp");
+    }
     num("h_min", o.h_min);
     num("h_max", o.h_max);
     num("max_anisotropy", o.max_anisotropy);

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <random>
 
 namespace mfp::adapt {
@@ -63,7 +64,7 @@ TEST(LpNormalize, HitsTheTargetCount) {
     m.push_back(Metric2::from_spacing(u(rng), u(rng), u(rng)));
     area.push_back(0.002 * u(rng));
   }
-  for (double p : {1.0, 2.0, 4.0}) {
+  for (double p : {1.0, 2.0, 4.0, std::numeric_limits<double>::infinity()}) {
     const auto out = lp_normalize(m, area, 12345.0, p);
     double count = 0.0;
     for (std::size_t i = 0; i < out.size(); ++i) count += std::sqrt(out[i].det()) * area[i];
@@ -72,6 +73,16 @@ TEST(LpNormalize, HitsTheTargetCount) {
     std::vector<Metric2> scaled;
     for (const auto& x : m) scaled.push_back(x.scaled(7.0));
     EXPECT_NEAR(lp_normalize(scaled, area, 12345.0, p)[3].a(), out[3].a(), 1e-9 * out[3].a());
+  }
+  // p = inf keeps the shape and the relative size of every metric (one common factor), and
+  // is the limit of large p.
+  const double inf = std::numeric_limits<double>::infinity();
+  const auto l_inf = lp_normalize(m, area, 12345.0, inf), l_big = lp_normalize(m, area, 12345.0, 1e9);
+  const double factor = l_inf[0].a() / m[0].a();
+  for (std::size_t i = 0; i < m.size(); ++i) {
+    EXPECT_NEAR(l_inf[i].a(), factor * m[i].a(), 1e-9 * l_inf[i].a());
+    EXPECT_NEAR(l_inf[i].c(), factor * m[i].c(), 1e-9 * l_inf[i].c());
+    EXPECT_NEAR(l_big[i].a(), l_inf[i].a(), 1e-6 * l_inf[i].a());
   }
 }
 

@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 namespace mfp::io {
 namespace {
 
@@ -147,4 +149,19 @@ TEST(BackgroundCsv, MalformedRowsNameTheCsvLine) {
 }
 
 }  // namespace
+TEST(CaseReader, ReadsAdaptLpIncludingInfinity) {
+  const std::string base = std::string(kSquare) + "metric:\n  h: 0.1\nproblem:\n  pde: poisson\n  source: \"1\"\n" +
+                           "  boundary:\n    - {curves: [outer, n1, back], type: dirichlet, value: \"0\"}\n";
+  EXPECT_EQ(read_case(write_case("lp-default", base + "adapt: {levels: 2}\n")).adapt.lp, 4.0);
+  EXPECT_EQ(read_case(write_case("lp-two", base + "adapt: {lp: 2}\n")).adapt.lp, 2.0);
+  for (const char* inf : {"inf", ".inf", "infinity"})
+    EXPECT_TRUE(std::isinf(read_case(write_case("lp-inf", base + "adapt: {lp: " + inf + "}\n")).adapt.lp)) << inf;
+  try {
+    read_case(write_case("lp-word", base + "adapt: {lp: large}\n"));
+    ADD_FAILURE() << "lp: large was accepted";
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find("adapt.lp"), std::string::npos) << e.what();
+  }
+}
+
 }  // namespace mfp::io

@@ -19,7 +19,8 @@ Metric2 absolute(const Eigen::Matrix2d& h, double floor);
 // The Lp-optimal metric for a target point count N in 2D:
 //   M_i = N (int det(M)^(p/(2p+2)))^(-1) det(M_i)^(-1/(2p+2)) M_i,
 // with the integral as sum_i det(M_i)^(p/(2p+2)) area_i. The result is independent of the
-// scale of the input and its integral of sqrt(det M) equals N.
+// scale of the input and its integral of sqrt(det M) equals N. p = infinity gives the limit
+// M_i = N (int det(M)^(1/2))^(-1) M_i (the L-infinity-optimal metric).
 std::vector<Metric2> lp_normalize(const std::vector<Metric2>& m, const std::vector<double>& area, double target_points,
                                   double p);
 
