@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs mfp's build dependencies from Debian's packages when any is missing.
 # Idempotent: a machine that has them all is left untouched (no network needed).
+# `install-deps.sh fuzz` adds clang, libFuzzer and clang's OpenMP runtime (scripts/fuzz.sh).
 set -euo pipefail
 
 packages=(
@@ -10,6 +11,12 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libceres-dev libsuitesparse-dev nlohmann-json3-dev
 )
+for group in "$@"; do
+  case "$group" in
+    fuzz) packages+=(clang libclang-rt-14-dev libomp-dev) ;;
+    *) echo "install-deps: unknown group '$group' (known: fuzz)" >&2; exit 2 ;;
+  esac
+done
 
 missing=()
 for p in "${packages[@]}"; do

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <sstream>
 
 namespace mfp::generator {
 
@@ -76,17 +77,24 @@ struct Node {
 }  // namespace
 
 std::vector<double> cut_by_metric_length(const NurbsCurve& c, const core::MetricField& field, int min_segments,
-                                         const core::SourceRef& where, const std::string& name) {
+                                         const core::SourceRef& where, const std::string& name, std::size_t max_segments) {
   const MetricLengthTable table(c, field);
   const double total = table.total();
   if (!std::isfinite(total)) throw core::InputError(where, "the metric length of curve '" + name + "' is not finite");
+  if (total > static_cast<double>(max_segments)) {
+    std::ostringstream msg;
+    msg << "curve '" << name << "' alone needs about " << std::llround(total)
+        << " boundary nodes (its metric length), more than generator.max_points = " << max_segments;
+    throw core::InputError({"", 0, 0, "generator.max_points"}, msg.str());
+  }
   const long n = std::max<long>(min_segments, std::lround(total));
   std::vector<double> t;
   for (long k = 1; k < n; ++k) t.push_back(table.parameter_at(total * static_cast<double>(k) / static_cast<double>(n)));
   return t;
 }
 
-BoundaryNodes discretize_boundary(const Domain& domain, const core::MetricField& field, const FixedCuts* fixed) {
+BoundaryNodes discretize_boundary(const Domain& domain, const core::MetricField& field, const FixedCuts* fixed,
+                                  std::size_t max_nodes) {
   const Geometry& g = domain.geometry();
   BoundaryNodes out;
   out.cloud.curve_names.reserve(g.curves.size());
@@ -102,7 +110,7 @@ BoundaryNodes discretize_boundary(const Domain& domain, const core::MetricField&
     Cut cut;
     const auto given = fixed != nullptr ? fixed->find({u.curve, u.piece}) : FixedCuts::const_iterator();
     if (fixed != nullptr && given != fixed->end()) cut.t = given->second;
-    else cut.t = cut_by_metric_length(c, field, min_segments, g.curves[u.curve].where, g.curves[u.curve].id);
+    else cut.t = cut_by_metric_length(c, field, min_segments, g.curves[u.curve].where, g.curves[u.curve].id, max_nodes);
     BoundaryNodes::PieceCut pc{u.curve, u.piece, {c.t_min()}};
     pc.t.insert(pc.t.end(), cut.t.begin(), cut.t.end());
     pc.t.push_back(c.t_max());

@@ -147,7 +147,7 @@ using detail::PassResult;
 
 PassResult run_pass(const Domain& domain, const core::MetricField& field, const GeneratorOptions& options) {
   Stopwatch clock;
-  BoundaryNodes boundary = discretize_boundary(domain, field);
+  BoundaryNodes boundary = discretize_boundary(domain, field, nullptr, options.max_points);
   const double boundary_seconds = clock.seconds();
   PassResult out = detail::fill_domain(std::move(boundary), domain.bounds(), domain.size(), field, options);
   out.pass.times.phases.insert(out.pass.times.phases.begin(), {"boundary", boundary_seconds});
@@ -185,7 +185,7 @@ GeneratedCloud generate(const Domain& domain, const core::MetricField& spec, con
   std::unique_ptr<core::BackgroundMesh> background;
   const core::MetricField* field = &spec;
   if (options.refinements > 1 && !fixed_background) {
-    background = sample_background(discretize_boundary(domain, spec).cloud.uv, spec);
+    background = sample_background(discretize_boundary(domain, spec, nullptr, options.max_points).cloud.uv, spec);
     field = background.get();
   }
   for (int k = 1; k <= options.refinements; ++k) {

@@ -345,7 +345,8 @@ GeneratedModel generate_model(const SurfaceModel& model, std::shared_ptr<const c
       const auto it = edges.find(edge);
       if (it == edges.end()) {
         std::vector<double> t =
-            cut_by_metric_length(piece, *w.field, min_segments_of(w.domain, static_cast<int>(ci)), c.where, c.id);
+            cut_by_metric_length(piece, *w.field, min_segments_of(w.domain, static_cast<int>(ci)), c.where, c.id,
+                                 options.max_points);
         EdgeRecord rec;
         rec.owner = user;
         rec.nodes.push_back(w.gs->point(piece.start()));
@@ -357,7 +358,7 @@ GeneratedModel generate_model(const SurfaceModel& model, std::shared_ptr<const c
         fixed[{static_cast<int>(ci), 0}] = project_edge(piece, *w.gs, it->second, tol, edge, user, c.where);
       }
     }
-    BoundaryNodes boundary = discretize_boundary(w.domain, *w.field, &fixed);
+    BoundaryNodes boundary = discretize_boundary(w.domain, *w.field, &fixed, options.max_points);
     pass.times.add("boundary", clock.seconds());
     std::vector<bool> crack_curve(g.curves.size(), false);
     for (const CurveUse& u : g.cracks) crack_curve[u.curve] = true;

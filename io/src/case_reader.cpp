@@ -9,11 +9,12 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <limits>
 #include <map>
 #include <numbers>
 #include <set>
-#include <sstream>
 
 namespace mfp::io {
 
@@ -438,20 +439,26 @@ class CaseReader {
 
 }  // namespace
 
-Case read_case(const std::string& path) {
+Case parse_case(const std::string& text, const std::string& path) {
   Case c;
   c.file = path;
   YAML::Node root;
   try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::BadFile&) {
-    throw InputError({path, 0, 0, ""}, "cannot open the case file");
+    root = YAML::Load(text);
   } catch (const YAML::Exception& e) {
     throw InputError({path, e.mark.line + 1, e.mark.column + 1, ""}, "YAML syntax error: " + e.msg);
   }
   if (!root.IsMap()) throw InputError({path, 1, 1, ""}, "a case file is a map of sections (geometry, metric, ...)");
   CaseReader(path, c).read(root);
   return c;
+}
+
+Case read_case(const std::string& path) {
+  std::error_code ec;
+  std::ifstream in(path, std::ios::binary);
+  if (!in || std::filesystem::is_directory(path, ec)) throw InputError({path, 0, 0, ""}, "cannot open the case file");
+  const std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  return parse_case(text, path);
 }
 
 }  // namespace mfp::io

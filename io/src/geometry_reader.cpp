@@ -316,7 +316,8 @@ void add_sides(const YamlReader& y, const YAML::Node& sides, const std::string& 
   if (sides) {
     if (!sides.IsMap()) y.fail(sides, key, "expected a map of sides to edge names {u_min: e1, ...}");
     for (const auto& kv : sides) {
-      const std::string name = kv.first.as<std::string>();
+      if (!kv.first.IsScalar()) y.fail(kv.first, key, "expected a side name (u_min, u_max, v_min, v_max)");
+      const std::string name = kv.first.Scalar();
       const std::optional<Side> side = side_named(name);
       if (!side) y.fail(kv.first, key + "." + name, "unknown side '" + name + "'; one of u_min, u_max, v_min, v_max");
       if (patch.pole && *side == *patch.pole)

@@ -1,6 +1,7 @@
 #include "yaml_util.hpp"
 
 #include <cmath>
+#include <map>
 #include <sstream>
 
 namespace mfp::io::detail {
@@ -37,8 +38,14 @@ const char* type_name(const YAML::Node& n) {
 
 void YamlReader::expect_map(const YAML::Node& node, const std::string& key, std::initializer_list<const char*> allowed) const {
   if (!node.IsMap()) fail(node, key, std::string("expected a map, got ") + type_name(node));
+  // yaml-cpp keeps duplicate keys and node[k] answers with the first: refuse them instead.
+  std::map<std::string, int> seen;
   for (const auto& kv : node) {
-    const std::string k = kv.first.as<std::string>();
+    if (!kv.first.IsScalar()) fail(kv.first, key, std::string("expected a key name, got ") + type_name(kv.first));
+    const std::string k = kv.first.Scalar();
+    const int line = kv.first.Mark().line + 1;
+    if (const auto [it, fresh] = seen.emplace(k, line); !fresh)
+      fail(kv.first, join(key, k), "duplicate key '" + k + "' (first given on line " + std::to_string(it->second) + ")");
     bool ok = false;
     for (const char* a : allowed) ok = ok || k == a;
     if (!ok) {

@@ -112,6 +112,19 @@ std::string bad_case_name(const ::testing::TestParamInfo<BadCase>& param_info) {
   return n;
 }
 
+// A metric that is fine over the area but asks for a billion nodes on one boundary curve:
+// the area estimate cannot see it, the boundary discretisation refuses before making them.
+TEST(Cli, RefusesABoundaryThatNeedsTooManyNodes) {
+  const auto dir = test::temp_dir("cli-boundary-budget");
+  const std::string path = test::write_file(dir / "case.yaml", with_metric("metric: {h: \"x == 0 ? 1e-9 : 0.1\"}\n"));
+  const CliRun r = run_mfp("generate " + path + " -o " + (dir / "out").string(), dir);
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_NE(r.err.find("curve 'outer' alone needs about 1000000000 boundary nodes"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("generator.max_points"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "out"));
+}
+
 class CliBadInput : public ::testing::TestWithParam<BadCase> {};
 
 TEST_P(CliBadInput, OneLineExitTwoNoOutput) {
@@ -167,7 +180,11 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"malformed-background", with_metric("metric: {background: bad.csv}\n"), 2, "metric.background", "fields"},
         BadCase{"too-many-points", with_metric("metric: {h: 0.001}\ngenerator: {max_points: 1000}\n"), 7,
                 "generator.max_points", "more than generator.max_points"},
-        BadCase{"a-billion-points", with_metric("metric: {h: 3e-5}\n"), 0, "generator.max_points", "about 1"}),
+        BadCase{"a-billion-points", with_metric("metric: {h: 3e-5}\n"), 0, "generator.max_points", "about 1"},
+        BadCase{"duplicate-key", with_metric("metric: {h: 0.1}\nmetric: {h: 0.2}\n"), 7, "metric", "duplicate key 'metric' (first given on line 6)"},
+        BadCase{"duplicate-nested-key", with_metric("metric: {h: 0.1}\ngenerator: {max_points: 100, max_points: 200}\n"), 7,
+                "generator.max_points", "duplicate key"},
+        BadCase{"non-scalar-key", with_metric("metric: {h: 0.1}\n? [a, b]\n: 1\n"), 7, "", "expected a key name"}),
     bad_case_name);
 
 TEST(Cli, BadFlagsAndMissingFilesExitTwo) {

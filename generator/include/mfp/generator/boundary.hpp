@@ -12,6 +12,7 @@
 #include "mfp/core/segment_index.hpp"
 #include "mfp/generator/geometry/geometry.hpp"
 
+#include <limits>
 #include <map>
 #include <string>
 #include <utility>
@@ -54,11 +55,15 @@ struct BoundaryNodes {
 using FixedCuts = std::map<std::pair<int, int>, std::vector<double>>;
 
 // Interior node parameters of a piece cut into max(min_segments, round(metric length))
-// segments of equal metric length.
+// segments of equal metric length. A piece that would need more than max_segments
+// segments is refused (InputError at generator.max_points) before any node is made.
 std::vector<double> cut_by_metric_length(const NurbsCurve& curve, const core::MetricField& field, int min_segments,
-                                         const core::SourceRef& where, const std::string& name);
+                                         const core::SourceRef& where, const std::string& name,
+                                         std::size_t max_segments = std::numeric_limits<std::size_t>::max());
 
-// Discretises every loop and crack of the domain in the given metric field.
-BoundaryNodes discretize_boundary(const Domain& domain, const core::MetricField& field, const FixedCuts* fixed = nullptr);
+// Discretises every loop and crack of the domain in the given metric field; no piece may
+// need more than max_nodes nodes (generate() passes generator.max_points).
+BoundaryNodes discretize_boundary(const Domain& domain, const core::MetricField& field, const FixedCuts* fixed = nullptr,
+                                  std::size_t max_nodes = std::numeric_limits<std::size_t>::max());
 
 }  // namespace mfp::generator

@@ -69,6 +69,8 @@ struct Case {
 };
 
 Case read_case(const std::string& path);
+// The same from the file's text; `path` names it in errors and anchors relative file names.
+Case parse_case(const std::string& text, const std::string& path);
 
 // The solver's Problem for this case (requires `problem:`). Boundary values `exact` become
 // u (Dirichlet), k du/dn (Neumann) and k du/dn + alpha u (Robin) of the exact solution, with

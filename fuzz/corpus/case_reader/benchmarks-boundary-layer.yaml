@@ -1,0 +1,25 @@
+# Mitchell's boundary-layer benchmark, eps = 0.1: -eps Laplace(u) + 2 u_x + u_y = f on (-1,1)^2,
+# u = (1 - exp(-(1-x)/eps)) (1 - exp(-(1-y)/eps)) cos(pi (x+y)), Dirichlet data from u;
+# layers at x = 1 and y = 1. f is -eps Laplace(u) + 2 u_x + u_y written out.
+# Sample run:  mfp adapt cases/benchmarks/boundary-layer.yaml
+name: boundary-layer
+geometry:
+  curves:
+    - {id: outer, type: polyline, points: [[-1, -1], [1, -1], [1, 1], [-1, 1]], closed: true}
+  loops:
+    - [outer]
+metric:
+  h: 0.1
+problem:
+  pde: convection_diffusion
+  diffusion: 0.1
+  velocity: [2, 1]
+  source: "-0.1*(((-100*exp(-(1-x)*10))*(1-exp(-(1-y)*10)) + (1-exp(-(1-x)*10))*(-100*exp(-(1-y)*10)))*cos(pi*(x+y)) - 2*pi*sin(pi*(x+y))*((-10*exp(-(1-x)*10))*(1-exp(-(1-y)*10)) + (1-exp(-(1-x)*10))*(-10*exp(-(1-y)*10))) - 2*pi^2*(1-exp(-(1-x)*10))*(1-exp(-(1-y)*10))*cos(pi*(x+y))) + 2*((-10*exp(-(1-x)*10))*(1-exp(-(1-y)*10))*cos(pi*(x+y)) - pi*(1-exp(-(1-x)*10))*(1-exp(-(1-y)*10))*sin(pi*(x+y))) + ((1-exp(-(1-x)*10))*(-10*exp(-(1-y)*10))*cos(pi*(x+y)) - pi*(1-exp(-(1-x)*10))*(1-exp(-(1-y)*10))*sin(pi*(x+y)))"
+  exact: "(1-exp(-(1-x)*10))*(1-exp(-(1-y)*10))*cos(pi*(x+y))"
+  boundary:
+    - {curves: [outer], type: dirichlet, value: exact}
+adapt:
+  levels: 8
+  max_points: 60000
+output:
+  dir: out/boundary-layer
