@@ -66,8 +66,8 @@ std::vector<io::LevelRecord> completed_levels(const fs::path& dir) {
   return out;
 }
 
-// Removes the level folders from `first` on (and a finished run's tables), so that a new
-// or resumed run never mixes with stale files.
+// Removes the level folders from `first` on, and the temporaries (.NAME.tmp) that a killed
+// run leaves, so that a new or resumed run never mixes with stale files.
 void remove_levels_from(const fs::path& dir, int first) {
   std::error_code ec;
   if (!fs::is_directory(dir, ec)) return;
@@ -76,6 +76,8 @@ void remove_levels_from(const fs::path& dir, int first) {
     if (name.rfind("level-", 0) == 0 && name.size() > 6 && std::all_of(name.begin() + 6, name.end(), ::isdigit) &&
         std::stoi(name.substr(6)) >= first)
       fs::remove_all(e.path(), ec);
+    else if (name.size() > 5 && name.front() == '.' && name.ends_with(".tmp") && e.is_regular_file(ec))
+      fs::remove(e.path(), ec);
   }
 }
 
@@ -107,7 +109,8 @@ void Progress::clear() {
 }
 
 RunOutcome adapt_run(const Loaded& l, const solver::Problem& problem, adapt::AdaptOptions options, const fs::path& dir,
-                     bool resume, const std::string& label, bool progress_bar, bool level_lines) {
+                     const AdaptFlags& flags, const std::string& label, bool level_lines) {
+  const bool resume = flags.resume, progress_bar = flags.progress;
   RunOutcome out;
   core::Stopwatch clock;
   const bool exact = static_cast<bool>(problem.exact);
@@ -191,7 +194,7 @@ RunOutcome adapt_run(const Loaded& l, const solver::Problem& problem, adapt::Ada
       columns.push_back({"err", &err});
     }
     columns.push_back({"est", &r.estimate});
-    const io::LevelRecord record = io::level_record(r, exact);
+    const io::LevelRecord record = flags.timings ? io::level_record(r, exact) : io::without_timings(io::level_record(r, exact));
     io::OutputSet level(dir / io::level_folder(r.level));
     level.add("cloud.csv", io::cloud_csv(r.cloud, r.quality, columns));
     level.add("cloud.vtu", io::cloud_vtu(r.cloud, r.quality, columns));
@@ -255,13 +258,13 @@ int run_adapt(const std::string& path, const std::string& out_dir, const AdaptFl
   try {
     const solver::Problem problem = io::make_problem(l.c, l.domain.size());
     const std::string label = l.c.adapt.mode == adapt::Mode::Uniform ? "uniform" : "adaptive";
-    const RunOutcome main_run = adapt_run(l, problem, l.c.adapt, dir, flags.resume, label, flags.progress);
+    const RunOutcome main_run = adapt_run(l, problem, l.c.adapt, dir, flags, label);
     std::vector<io::ReportRun> report{{label, "", main_run.levels}};
     RunOutcome uniform;
     if (baseline && !main_run.failed) {
       adapt::AdaptOptions u = l.c.adapt;
       u.mode = adapt::Mode::Uniform;
-      uniform = adapt_run(l, problem, u, dir / "uniform", flags.resume, "uniform", flags.progress);
+      uniform = adapt_run(l, problem, u, dir / "uniform", flags, "uniform");
       report.push_back({"uniform", "uniform", uniform.levels});
       io::OutputSet table(dir);
       table.add("report.html", io::adapt_report_html(l.c.name, report));

@@ -37,10 +37,10 @@ struct RunOutcome {
 };
 
 // Runs the loop with `options` into dir (level-NN/, convergence.csv, report.html, run.json);
-// with resume, continues after the last complete level found there. level_lines: print
-// one line per level on stdout.
+// with flags.resume, continues after the last complete level found there (flags.baseline is
+// not read here). level_lines: print one line per level on stdout.
 RunOutcome adapt_run(const Loaded& l, const solver::Problem& problem, adapt::AdaptOptions options, const std::filesystem::path& dir,
-                     bool resume, const std::string& label, bool progress_bar, bool level_lines = true);
+                     const AdaptFlags& flags, const std::string& label, bool level_lines = true);
 
 // (points, err_max) per level, or est_max without an exact solution.
 std::vector<std::pair<double, double>> points_error(const std::vector<io::LevelRecord>& levels);

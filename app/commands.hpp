@@ -41,6 +41,7 @@ struct AdaptFlags {
   bool resume = false;    // --resume: continue after the last complete level
   bool baseline = false;  // --baseline: also run the uniform baseline (as adapt.baseline: true)
   bool progress = true;   // a progress line on stderr when it is a terminal
+  bool timings = true;    // false (--no-timings): no wall-clock times in the files, which are then reproducible bit for bit
 };
 int run_adapt(const std::string& path, const std::string& out_dir, const AdaptFlags& flags);
 int run_compare(const std::vector<std::string>& dirs, const std::string& plot_path);

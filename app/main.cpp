@@ -52,6 +52,9 @@ int main(int argc, char** argv) {
   adapt->add_flag("--baseline", adapt_flags.baseline, "also run the uniform baseline (into the output folder's uniform/)");
   bool no_progress = false;
   adapt->add_flag("--no-progress", no_progress, "no progress line on stderr");
+  bool no_timings = false;
+  adapt->add_flag("--no-timings", no_timings,
+                  "leave the wall-clock times out of the files (t_* empty in convergence.csv), which are then the same bit for bit on every run");
   std::vector<std::string> compare_dirs;
   CLI::App* compare = app.add_subcommand("compare", "convergence tables of mfp adapt runs side by side, with fitted rates");
   compare->add_option("dirs", compare_dirs, "output folders of mfp adapt")->required();
@@ -79,6 +82,7 @@ int main(int argc, char** argv) {
   try {
     if (threads > 0) omp_set_num_threads(threads);
     adapt_flags.progress = !no_progress;
+    adapt_flags.timings = !no_timings;
     if (*gen) return mfp::app::run_generate(case_path, out_dir);
     if (*solve) return mfp::app::run_solve(case_path, out_dir);
     if (*adapt) return mfp::app::run_adapt(case_path, out_dir, adapt_flags);

@@ -5,6 +5,7 @@
 #include <ceres/ceres.h>
 
 #include <cmath>
+#include <numeric>
 
 namespace mfp::adapt {
 
@@ -66,7 +67,10 @@ std::vector<core::Metric2> fit_metrics(const std::vector<core::Vec2>& x,
     if (dim == 3) params[3 * static_cast<std::size_t>(i) + 2] = s0;
   }
   const double w = std::sqrt(options.coupling);
-  double initial = 0.0, final_cost = 0.0;
+  // Per-node costs, summed in node order after the sweep: an OpenMP reduction would add them
+  // in an order that depends on the threads, and the reported cost would change in its last
+  // bits with the thread count.
+  std::vector<double> initial(static_cast<std::size_t>(n), 0.0), final_cost(static_cast<std::size_t>(n), 0.0);
   int iterations = 0, unusable = 0;
   std::string message;
   // Block Jacobi on the coupled problem: sweep 0 fits each node alone; sweep 1 refits each
@@ -74,7 +78,7 @@ std::vector<core::Metric2> fit_metrics(const std::vector<core::Vec2>& x,
   const int sweeps = options.coupling > 0.0 ? 2 : 1;
   for (int sweep = 0; sweep < sweeps; ++sweep) {
     const std::vector<double> previous = params;
-#pragma omp parallel for schedule(dynamic, 64) reduction(+ : initial, final_cost, iterations, unusable)
+#pragma omp parallel for schedule(dynamic, 64) reduction(+ : iterations, unusable)
     for (int i = 0; i < n; ++i) {
       if (edges[i].empty()) continue;
       double* si = &params[static_cast<std::size_t>(i) * dim];
@@ -116,15 +120,15 @@ std::vector<core::Metric2> fit_metrics(const std::vector<core::Vec2>& x,
       ceres::Solver::Summary s;
       ceres::Solve(sopt, &problem, &s);
       if (sweep + 1 == sweeps) {
-        initial += s.initial_cost;
-        final_cost += s.final_cost;
+        initial[static_cast<std::size_t>(i)] = s.initial_cost;
+        final_cost[static_cast<std::size_t>(i)] = s.final_cost;
         iterations += static_cast<int>(s.iterations.size());
       }
       if (!s.IsSolutionUsable() || !std::isfinite(si[0])) ++unusable;
     }
   }
-  summary.initial_cost = initial;
-  summary.final_cost = final_cost;
+  summary.initial_cost = std::accumulate(initial.begin(), initial.end(), 0.0);
+  summary.final_cost = std::accumulate(final_cost.begin(), final_cost.end(), 0.0);
   summary.iterations = iterations;
   summary.usable = unusable == 0;
   summary.message = unusable == 0 ? "converged" : std::to_string(unusable) + " node fits were not usable";

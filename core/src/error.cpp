@@ -27,10 +27,10 @@ SourceRef SourceRef::child(const std::string& sub_key) const {
 InputError::InputError(SourceRef where, const std::string& message)
     : std::runtime_error(where.prefix() + message), where_(std::move(where)), message_(message) {}
 
-void fail_check(const char* condition, const std::string& message, std::source_location where) {
+void fail_check(const char* condition, const std::string& message, const char* file, int line, const char* function) {
   std::ostringstream out;
-  out << "internal error at " << where.file_name() << ':' << where.line() << " ("
-      << where.function_name() << "): check '" << condition << "' failed: " << message;
+  out << "internal error at " << file << ':' << line << " (" << function << "): check '" << condition
+      << "' failed: " << message;
   throw InternalError(out.str());
 }
 

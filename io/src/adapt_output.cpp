@@ -39,6 +39,12 @@ LevelRecord level_record(const adapt::LevelResult& r, bool exact) {
   return o;
 }
 
+LevelRecord without_timings(LevelRecord r) {
+  r.t_generate = r.t_solve = r.t_estimate = r.t_fit = r.t_total = r.fit_seconds = 0.0;
+  r.timed = false;
+  return r;
+}
+
 nlohmann::json to_json(const LevelRecord& r) {
   nlohmann::json j;
   j["level"] = r.level;
@@ -51,7 +57,10 @@ nlohmann::json to_json(const LevelRecord& r) {
   j["effectivity"] = r.effectivity;
   j["alpha_1.1"] = r.alpha;
   j["nc_mean"] = r.nc_mean;
-  j["times"] = {{"generate", r.t_generate}, {"solve", r.t_solve}, {"estimate", r.t_estimate}, {"fit", r.t_fit}, {"total", r.t_total}};
+  if (r.timed)
+    j["times"] = {{"generate", r.t_generate}, {"solve", r.t_solve}, {"estimate", r.t_estimate}, {"fit", r.t_fit}, {"total", r.t_total}};
+  else
+    j["times"] = nullptr;
   j["quality"] = {{"alpha_histogram", r.alpha_histogram}, {"nc_histogram", r.nc_histogram}};
   j["fit"] = {{"initial_cost", r.fit_initial_cost}, {"final_cost", r.fit_final_cost}, {"iterations", r.fit_iterations},
               {"seconds", r.fit_seconds}};
@@ -72,11 +81,14 @@ LevelRecord level_record_from_json(const nlohmann::json& j) {
   r.alpha = j.at("alpha_1.1").get<double>();
   r.nc_mean = j.at("nc_mean").get<double>();
   const auto& t = j.at("times");
-  r.t_generate = t.at("generate").get<double>();
-  r.t_solve = t.at("solve").get<double>();
-  r.t_estimate = t.at("estimate").get<double>();
-  r.t_fit = t.at("fit").get<double>();
-  r.t_total = t.at("total").get<double>();
+  r.timed = !t.is_null();
+  if (r.timed) {
+    r.t_generate = t.at("generate").get<double>();
+    r.t_solve = t.at("solve").get<double>();
+    r.t_estimate = t.at("estimate").get<double>();
+    r.t_fit = t.at("fit").get<double>();
+    r.t_total = t.at("total").get<double>();
+  }
   r.alpha_histogram = j.at("quality").at("alpha_histogram").get<std::vector<std::size_t>>();
   r.nc_histogram = j.at("quality").at("nc_histogram").get<std::vector<std::size_t>>();
   const auto& f = j.at("fit");
@@ -96,10 +108,11 @@ std::string convergence_csv(const std::vector<LevelRecord>& rows) {
       "level,points,err_max,err_rms,est_max,effectivity,alpha_1.1,nc_mean,t_generate,t_solve,t_estimate,t_fit,t_total,est_rms\n";
   for (const LevelRecord& r : rows) {
     auto known = [&](double v) { return r.exact ? format_double(v) : std::string(); };
+    auto time = [&](double v) { return r.timed ? format_double(v) : std::string(); };
     out += std::to_string(r.level) + ',' + std::to_string(r.points) + ',' + known(r.err_max) + ',' + known(r.err_rms) + ',' +
            format_double(r.est_max) + ',' + known(r.effectivity) + ',' + format_double(r.alpha) + ',' + format_double(r.nc_mean) +
-           ',' + format_double(r.t_generate) + ',' + format_double(r.t_solve) + ',' + format_double(r.t_estimate) + ',' +
-           format_double(r.t_fit) + ',' + format_double(r.t_total) + ',' + format_double(r.est_rms) + '\n';
+           ',' + time(r.t_generate) + ',' + time(r.t_solve) + ',' + time(r.t_estimate) + ',' + time(r.t_fit) + ',' +
+           time(r.t_total) + ',' + format_double(r.est_rms) + '\n';
   }
   return out;
 }
@@ -169,8 +182,9 @@ std::string adapt_report_html(const std::string& case_name, const std::vector<Re
          "<th>fit cost</th><th>fit iterations</th><th>t_generate</th><th>t_solve</th><th>t_estimate</th><th>t_fit</th>"
          "<th>t_total [s]</th></tr>\n";
     for (const auto& l : run.levels) {
-      char times[160];
-      std::snprintf(times, sizeof times, "<td>%.2f</td><td>%.2f</td><td>%.2f</td><td>%.2f</td><td>%.2f</td>", l.t_generate, l.t_solve,
+      char times[160] = "<td>-</td><td>-</td><td>-</td><td>-</td><td>-</td>";
+      if (l.timed)
+        std::snprintf(times, sizeof times, "<td>%.2f</td><td>%.2f</td><td>%.2f</td><td>%.2f</td><td>%.2f</td>", l.t_generate, l.t_solve,
                     l.t_estimate, l.t_fit, l.t_total);
       char q[96];
       std::snprintf(q, sizeof q, "<td>%.3f</td><td>%.2f</td><td>%.1f</td>", l.alpha, l.nc_mean, l.max_stretch);

@@ -1,5 +1,6 @@
 // The mfp command line: good runs write the documented files; every bad input gets one
 // line on stderr naming the file, line and key, exit code 2, and no output.
+#include "cli_support.hpp"
 #include "support.hpp"
 
 #include <gtest/gtest.h>
@@ -13,30 +14,12 @@
 #include <sys/wait.h>
 
 namespace mfp {
+using test::CliRun;
+using test::csv_rows;
+using test::run_mfp;
+using test::slurp;
+using test::small_lshape;
 namespace {
-
-std::string slurp(const std::filesystem::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-struct CliRun {
-  int code = -1;
-  std::string out, err;
-};
-
-CliRun run_mfp(const std::string& args, const std::filesystem::path& dir) {
-  const std::string out_file = (dir / "stdout.txt").string(), err_file = (dir / "stderr.txt").string();
-  const std::string cmd = std::string(MFP_BINARY) + " " + args + " >" + out_file + " 2>" + err_file;
-  const int status = std::system(cmd.c_str());
-  CliRun r;
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.out = slurp(out_file);
-  r.err = slurp(err_file);
-  return r;
-}
 
 const char* kGood = R"(name: tiny
 geometry:
@@ -379,27 +362,6 @@ TEST(CliSolve, SameResultsOnOneAndTwoThreads) {
 
 namespace mfp {
 namespace {
-
-std::string small_lshape(int levels) {
-  std::string text = slurp(test::source_path("cases/benchmarks/lshape.yaml"));
-  text.replace(text.find("levels: 8"), 9, "levels: " + std::to_string(levels));
-  return text;
-}
-
-std::vector<std::vector<std::string>> csv_rows(const std::filesystem::path& path, std::string* header = nullptr) {
-  std::ifstream csv(path);
-  std::string line;
-  std::getline(csv, line);
-  if (header) *header = line;
-  std::vector<std::vector<std::string>> rows;
-  while (std::getline(csv, line)) {
-    std::stringstream row(line);
-    std::vector<std::string> f;
-    for (std::string v; std::getline(row, v, ',');) f.push_back(v);
-    rows.push_back(std::move(f));
-  }
-  return rows;
-}
 
 TEST(CliAdapt, SmallAdaptiveRunWritesLevelsAndAFallingConvergenceTable) {
   const auto dir = test::temp_dir("cli-adapt");

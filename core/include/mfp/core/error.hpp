@@ -3,7 +3,6 @@
 // with code 2. Broken invariants are programming errors checked by MFP_CHECK, always on.
 #pragma once
 
-#include <source_location>
 #include <stdexcept>
 #include <string>
 
@@ -38,12 +37,14 @@ class InternalError : public std::logic_error {
   using std::logic_error::logic_error;
 };
 
-[[noreturn]] void fail_check(const char* condition, const std::string& message,
-                             std::source_location where);
+// Where the check stands comes from the macro (__FILE__, __LINE__, __func__): plain and
+// portable (clang 14 with libstdc++ 12 has no std::source_location).
+[[noreturn]] void fail_check(const char* condition, const std::string& message, const char* file, int line,
+                             const char* function);
 
 }  // namespace mfp::core
 
 #define MFP_CHECK(cond, msg)                                                        \
   do {                                                                              \
-    if (!(cond)) ::mfp::core::fail_check(#cond, (msg), std::source_location::current()); \
+    if (!(cond)) ::mfp::core::fail_check(#cond, (msg), __FILE__, __LINE__, __func__);    \
   } while (false)

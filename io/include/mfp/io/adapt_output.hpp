@@ -22,6 +22,7 @@ struct LevelRecord {
   double err_max = 0, err_rms = 0, est_max = 0, est_rms = 0, effectivity = 0;
   double alpha = 0, nc_mean = 0;  // alpha_1.1 and mean NC_1.1 of the interior nodes
   double t_generate = 0, t_solve = 0, t_estimate = 0, t_fit = 0, t_total = 0;
+  bool timed = true;  // false: the times were left out (mfp adapt --no-timings; all zero)
   std::vector<std::size_t> alpha_histogram, nc_histogram;  // interior nodes (connectivity.hpp)
   double fit_initial_cost = 0, fit_final_cost = 0, fit_seconds = 0;
   int fit_iterations = 0;
@@ -31,13 +32,16 @@ struct LevelRecord {
 };
 
 LevelRecord level_record(const adapt::LevelResult& r, bool exact);
+// The record without its wall-clock times (t_*, the fit's seconds): a run's files are then
+// the same bit for bit from one run to the next (mfp adapt --no-timings).
+LevelRecord without_timings(LevelRecord r);
 nlohmann::json to_json(const LevelRecord& r);
 // Throws std::exception on a malformed record.
 LevelRecord level_record_from_json(const nlohmann::json& j);
 
 // convergence.csv: level,points,err_max,err_rms,est_max,effectivity,alpha_1.1,nc_mean,
 // t_generate,t_solve,t_estimate,t_fit,t_total (err_* and effectivity empty without an exact
-// solution), then est_rms.
+// solution, t_* empty without timings), then est_rms.
 std::string convergence_csv(const std::vector<LevelRecord>& rows);
 
 // background.csv: x,y,m11,m12,m22 in shortest round-trip decimals (read back bit for bit).

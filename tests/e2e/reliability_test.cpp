@@ -1,0 +1,119 @@
+// Reliability of `mfp adapt` (issue 6): a run's files are the same bit for bit on every run
+// and thread count (with --no-timings), and a run killed at any moment keeps every complete
+// level intact and readable, and --resume finishes it with the files of an uninterrupted run.
+#include "cli_support.hpp"
+#include "mfp/io/adapt_output.hpp"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <chrono>
+#include <csignal>
+#include <fcntl.h>
+#include <map>
+#include <spawn.h>
+#include <thread>
+
+extern char** environ;
+
+namespace mfp {
+namespace {
+
+namespace fs = std::filesystem;
+using test::csv_rows;
+using test::run_mfp;
+using test::slurp;
+
+// Every regular file under dir, by relative path, with its bytes.
+std::map<std::string, std::string> tree(const fs::path& dir) {
+  std::map<std::string, std::string> out;
+  for (const auto& e : fs::recursive_directory_iterator(dir))
+    if (e.is_regular_file()) out[fs::relative(e.path(), dir).string()] = slurp(e.path());
+  return out;
+}
+
+void expect_same_tree(const fs::path& a, const fs::path& b) {
+  const auto ta = tree(a), tb = tree(b);
+  std::vector<std::string> na, nb;
+  for (const auto& [k, v] : ta) na.push_back(k);
+  for (const auto& [k, v] : tb) nb.push_back(k);
+  ASSERT_EQ(na, nb) << a << " and " << b << " hold different files";
+  for (const auto& [name, bytes] : ta) EXPECT_TRUE(bytes == tb.at(name)) << name << " differs between " << a << " and " << b;
+}
+
+TEST(Reliability, AdaptWritesTheSameBytesOnEveryRunAndThreadCount) {
+  const auto dir = test::temp_dir("rel-determinism");
+  const std::string path = test::write_file(dir / "lshape.yaml", test::small_lshape(4));
+  for (const char* run : {"j1", "j2", "j2-again"}) {
+    const std::string threads = std::string(run).substr(1, 1);
+    const auto r = run_mfp("-j " + threads + " adapt " + path + " -o " + (dir / run).string() + " --no-timings --baseline", dir);
+    ASSERT_EQ(r.code, 0) << r.err;
+  }
+  expect_same_tree(dir / "j1", dir / "j2");
+  expect_same_tree(dir / "j2", dir / "j2-again");
+  // The table holds the four levels and no times.
+  const auto rows = csv_rows(dir / "j1" / "convergence.csv");
+  ASSERT_EQ(rows.size(), 4u);
+  for (const auto& row : rows)
+    for (std::size_t c = 8; c <= 12; ++c) EXPECT_EQ(row[c], "") << "column " << c;
+}
+
+// Starts mfp with the arguments, output to files in dir; returns the process id.
+pid_t spawn_mfp(const std::vector<std::string>& args) {
+  std::vector<std::string> all{MFP_BINARY};
+  all.insert(all.end(), args.begin(), args.end());
+  std::vector<char*> argv;
+  for (auto& a : all) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
+  posix_spawn_file_actions_addopen(&actions, 2, "/dev/null", O_WRONLY, 0);
+  pid_t pid = -1;
+  const int rc = posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  return rc == 0 ? pid : -1;
+}
+
+TEST(Reliability, AKilledRunKeepsItsCompleteLevelsAndResumesToTheSameBytes) {
+  const auto dir = test::temp_dir("rel-kill");
+  const std::string path = test::write_file(dir / "lshape.yaml", test::small_lshape(5));
+  const auto start = std::chrono::steady_clock::now();
+  ASSERT_EQ(run_mfp("adapt " + path + " -o " + (dir / "full").string() + " --no-timings", dir).code, 0);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+
+  // SIGKILL (no handler can run) at several moments of the run, including during a level.
+  int interrupted = 0;
+  for (double fraction : {0.15, 0.4, 0.65, 0.9}) {
+    const fs::path out = dir / ("cut-" + std::to_string(static_cast<int>(100 * fraction)));
+    const pid_t pid = spawn_mfp({"adapt", path, "-o", out.string(), "--no-timings"});
+    ASSERT_GT(pid, 0);
+    std::this_thread::sleep_for(std::chrono::duration<double>(fraction * seconds));
+    ::kill(pid, SIGKILL);
+    int status = 0;
+    ::waitpid(pid, &status, 0);
+    if (WIFSIGNALED(status)) ++interrupted;
+
+    // Every level with its level.json is complete: the record reads back and its files are
+    // those of the uninterrupted run.
+    int complete = 0;
+    if (fs::exists(out))
+      for (const auto& e : fs::directory_iterator(out)) {
+        if (!e.is_directory() || !fs::exists(e.path() / "level.json")) continue;
+        ++complete;
+        const auto record = io::level_record_from_json(nlohmann::json::parse(slurp(e.path() / "level.json")));
+        EXPECT_EQ(csv_rows(e.path() / "cloud.csv").size(), record.points) << e.path();
+        for (const char* f : {"cloud.csv", "cloud.vtu", "cloud.svg", "level.json"})
+          EXPECT_TRUE(slurp(e.path() / f) == slurp(dir / "full" / e.path().filename() / f)) << e.path() / f;
+      }
+    SCOPED_TRACE("killed at " + std::to_string(fraction) + " of the run, " + std::to_string(complete) + " complete levels");
+    const auto r = run_mfp("adapt " + path + " -o " + out.string() + " --no-timings --resume", dir);
+    ASSERT_EQ(r.code, 0) << r.err;
+    expect_same_tree(dir / "full", out);
+  }
+  // The kills landed while mfp ran (the run is long enough for the sleeps to fall inside it).
+  EXPECT_GE(interrupted, 3);
+}
+
+}  // namespace
+}  // namespace mfp
