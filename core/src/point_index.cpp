@@ -2,6 +2,9 @@
 
 #include "mfp/core/error.hpp"
 
+#include <algorithm>
+#include <limits>
+
 namespace mfp::core {
 
 PointIndex::PointIndex(const Box2& bounds, int bucket_size) : bucket_size_(bucket_size) {
@@ -65,6 +68,23 @@ void PointIndex::remove(int id, const Vec2& p) {
     }
   }
   MFP_CHECK(false, "PointIndex::remove: id not stored at the given position");
+}
+
+double PointIndex::min_over_box(const Metric2& m, const Vec2& c, const Box2& box) {
+  if (box.contains(c)) return 0.0;
+  const double lx = box.lo.x() - c.x(), hx = box.hi.x() - c.x(), ly = box.lo.y() - c.y(), hy = box.hi.y() - c.y();
+  const double a = m.a(), b = m.b(), cc = m.c();
+  double best = std::numeric_limits<double>::infinity();
+  // Side x = dx fixed: a dx^2 + 2 b dx dy + c dy^2 is least at dy = -b dx / c, clamped.
+  for (const double dx : {lx, hx}) {
+    const double dy = std::clamp(-b * dx / cc, ly, hy);
+    best = std::min(best, a * dx * dx + 2.0 * b * dx * dy + cc * dy * dy);
+  }
+  for (const double dy : {ly, hy}) {
+    const double dx = std::clamp(-b * dy / a, lx, hx);
+    best = std::min(best, a * dx * dx + 2.0 * b * dx * dy + cc * dy * dy);
+  }
+  return best;
 }
 
 }  // namespace mfp::core

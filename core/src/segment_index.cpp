@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace mfp::core {
 
@@ -52,30 +53,75 @@ int SegmentIndex::row(double y) const {
   return static_cast<int>(std::clamp(r, 0.0, static_cast<double>(ny_ - 1)));
 }
 
+// A segment stored in several cells is visited once per cell: harmless for the questions
+// asked here (any crossing, smallest distance).
 template <class Visit>
-void SegmentIndex::visit_box(const Box2& box, Visit&& visit) const {
-  // A segment stored in several cells is visited once per cell: harmless for the questions
-  // asked here (any crossing, smallest distance).
+bool SegmentIndex::visit_row(int r, int c0, int c1, Visit&& visit) const {
+  c0 = std::max(c0, 0);
+  c1 = std::min(c1, nx_ - 1);
+  for (int c = c0; c <= c1; ++c) {
+    const int k = r * nx_ + c;
+    for (int j = cell_start_[k]; j < cell_start_[k + 1]; ++j)
+      if (!visit(items_[j])) return false;
+  }
+  return true;
+}
+
+template <class Visit>
+void SegmentIndex::visit_along(const Vec2& p, const Vec2& q, Visit&& visit) const {
+  Box2 box;
+  box.extend(p);
+  box.extend(q);
   if (segments_.empty() || !box.overlaps(bounds_)) return;
-  const int c0 = column(box.lo.x()), c1 = column(box.hi.x());
+  const int r0 = row(box.lo.y()), r1 = row(box.hi.y());
+  const double dy = q.y() - p.y();
+  for (int r = r0; r <= r1; ++r) {
+    // The x range of the segment within the row's band of y, widened by a cell each side
+    // (so that rounding in the interpolation never loses a cell it touches).
+    double x_lo = box.lo.x(), x_hi = box.hi.x();
+    if (r0 != r1 && dy != 0.0) {
+      const double y_lo = std::max(box.lo.y(), bounds_.lo.y() + r * cell_), y_hi = std::min(box.hi.y(), bounds_.lo.y() + (r + 1) * cell_);
+      const double xa = p.x() + (q.x() - p.x()) * std::clamp((y_lo - p.y()) / dy, 0.0, 1.0);
+      const double xb = p.x() + (q.x() - p.x()) * std::clamp((y_hi - p.y()) / dy, 0.0, 1.0);
+      x_lo = std::min(xa, xb);
+      x_hi = std::max(xa, xb);
+    }
+    if (!visit_row(r, column(x_lo) - 1, column(x_hi) + 1, visit)) return;
+  }
+}
+
+template <class Visit>
+void SegmentIndex::visit_ellipse(const Vec2& p, const Metric2& m, double radius, Visit&& visit) const {
+  const Vec2 half = m.ellipse_half_widths(radius);
+  const Box2 box = Box2::around(p, half.x(), half.y());
+  if (segments_.empty() || !box.overlaps(bounds_)) return;
+  const double a = m.a(), b = m.b(), c = m.c(), r2 = radius * radius;
+  // On the line y = p.y + t the ellipse spans dx in [(-b t - w) / a, (-b t + w) / a] with
+  // w = sqrt(b^2 t^2 - a (c t^2 - r^2)). Over a band of t the span is widest at the band's
+  // edges or at the ellipse's rightmost point (t = -b / c half.x) or leftmost (its negative).
+  const double t_right = -b / c * half.x();
+  auto ends = [&](double t, double& lo, double& hi) {
+    const double w = std::sqrt(std::max(0.0, b * b * t * t - a * (c * t * t - r2)));
+    lo = std::min(lo, (-b * t - w) / a);
+    hi = std::max(hi, (-b * t + w) / a);
+  };
   const int r0 = row(box.lo.y()), r1 = row(box.hi.y());
   for (int r = r0; r <= r1; ++r) {
-    for (int c = c0; c <= c1; ++c) {
-      const int k = r * nx_ + c;
-      for (int j = cell_start_[k]; j < cell_start_[k + 1]; ++j) {
-        if (!visit(items_[j])) return;
-      }
-    }
+    const double t_lo = std::max(box.lo.y(), bounds_.lo.y() + r * cell_) - p.y();
+    const double t_hi = std::min(box.hi.y(), bounds_.lo.y() + (r + 1) * cell_) - p.y();
+    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+    ends(t_lo, lo, hi);
+    ends(t_hi, lo, hi);
+    if (t_lo <= t_right && t_right <= t_hi) ends(t_right, lo, hi);
+    if (t_lo <= -t_right && -t_right <= t_hi) ends(-t_right, lo, hi);
+    if (!visit_row(r, column(p.x() + lo) - 1, column(p.x() + hi) + 1, visit)) return;
   }
 }
 
 int SegmentIndex::find_crossing(const Vec2& p, const Vec2& q, int p_node, int q_node) const {
-  Box2 box;
-  box.extend(p);
-  box.extend(q);
   bool hit = false;
   int found = -1;
-  visit_box(box, [&](int i) {
+  visit_along(p, q, [&](int i) {
     const BoundarySegment& s = segments_[i];
     const bool at_p = p_node >= 0 && (s.node0 == p_node || s.node1 == p_node);
     const bool at_q = q_node >= 0 && (s.node0 == q_node || s.node1 == q_node);
@@ -97,9 +143,8 @@ int SegmentIndex::find_crossing(const Vec2& p, const Vec2& q, int p_node, int q_
 }
 
 double SegmentIndex::metric_distance(const Vec2& p, const Metric2& m, double radius) const {
-  const Vec2 half = m.ellipse_half_widths(radius);
   double best = std::numeric_limits<double>::infinity();
-  visit_box(Box2::around(p, half.x(), half.y()), [&](int i) {
+  visit_ellipse(p, m, radius, [&](int i) {
     const BoundarySegment& s = segments_[i];
     best = std::min(best, m.distance_to_segment(p, s.p0, s.p1));
     return true;

@@ -46,9 +46,8 @@ NodeQuality measure_quality(const core::PointCloud& cloud, const std::vector<cor
     const core::Vec2& p = cloud.uv[i];
     const core::Metric2& m = cloud.metric[i];
     const int p_node = cloud.kind[i] == core::NodeKind::Interior ? -1 : static_cast<int>(i);
-    const core::Vec2 half = m.ellipse_half_widths(r);
     lengths.clear();
-    index.query_box(core::Box2::around(p, half.x(), half.y()), [&](int j, const core::Vec2& q) {
+    index.query_ellipse(p, m, r, [&](int j, const core::Vec2& q) {
       if (j == static_cast<int>(i)) return;
       const double l = m.distance(p, q);
       if (l > r) return;

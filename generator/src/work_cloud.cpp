@@ -51,8 +51,7 @@ void WorkCloud::move(int id, const Vec2& p, const Metric2& m) {
 bool WorkCloud::clear_of_nodes(const Vec2& p, const Metric2& m, double limit, int ignore) const {
   // A pair distance 0.5 (l(m) + l(M_q)) < limit needs l(m) < 2 limit: the ellipse of
   // radius 2 limit around p holds every node that can violate it.
-  const Vec2 half = m.ellipse_half_widths(2.0 * limit);
-  return index_.query_box_until(core::Box2::around(p, half.x(), half.y()), [&](int id, const Vec2& q) {
+  return index_.query_ellipse_until(p, m, 2.0 * limit, [&](int id, const Vec2& q) {
     return id == ignore || !(pair_distance(p, m, q, metric_[id]) < limit);
   });
 }

@@ -63,10 +63,8 @@ class WorkCloud {
   // Calls f(id) for every alive node q != self with l(m, p, q) <= r.
   template <class F>
   void for_each_in_ellipse(const Vec2& p, const Metric2& m, double r, int self, F&& f) const {
-    const Vec2 half = m.ellipse_half_widths(r);
-    const double r2 = r * r;
-    index_.query_box(core::Box2::around(p, half.x(), half.y()), [&](int id, const Vec2& q) {
-      if (id != self && m.length_squared(q - p) <= r2) f(id);
+    index_.query_ellipse(p, m, r, [&](int id, const Vec2&) {
+      if (id != self) f(id);
     });
   }
 

@@ -65,9 +65,8 @@ std::vector<int> StencilBuilder::build(int i, int n, const core::Metric2& m) con
     double radius = std::sqrt(static_cast<double>(want) / std::numbers::pi) + 1.0;
     for (int attempt = 0; attempt < 12; ++attempt, radius *= 2.0) {
       cand.clear();
-      const Vec2 half = m.ellipse_half_widths(radius);
       const double r2 = radius * radius;
-      impl_->index.query_box(core::Box2::around(p, half.x(), half.y()), [&](int j, const Vec2& q) {
+      impl_->index.query_ellipse(p, m, radius, [&](int j, const Vec2& q) {
         if (j == i) return;
         const Vec2 xi = L * (q - p);
         const double d2 = xi.squaredNorm();

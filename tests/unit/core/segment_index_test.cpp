@@ -71,6 +71,33 @@ TEST(SegmentIndex, MetricDistanceMatchesBruteForce) {
   }
 }
 
+// Long query segments at every angle and ellipses of anisotropy up to 1e4 (the queries walk
+// the cells along them, not their bounding boxes).
+TEST(SegmentIndex, LongSegmentsAndThinEllipsesMatchBruteForce) {
+  std::mt19937 rng(10);
+  const auto segs = star_with_hole(rng);
+  const SegmentIndex index(segs);
+  std::uniform_real_distribution<double> u(-1.2, 1.2), angle(0.0, std::numbers::pi);
+  for (int k = 0; k < 5000; ++k) {
+    const Vec2 p(u(rng), u(rng));
+    const Vec2 q = k % 7 == 0 ? Vec2(p.x() + u(rng), p.y()) : Vec2(u(rng), u(rng));  // some horizontal
+    bool want = false;
+    for (const auto& s : segs) want = want || segments_intersect(p, q, s.p0, s.p1);
+    ASSERT_EQ(index.crosses(p, q), want) << k;
+  }
+  for (int k = 0; k < 3000; ++k) {
+    const Vec2 p(u(rng), u(rng));
+    const double h2 = 1e-4 * (1.0 + u(rng) + 1.2), ratio = std::pow(10.0, 4.0 * (u(rng) + 1.2) / 2.4);
+    const Metric2 m = Metric2::from_spacing(ratio * h2, h2, k % 5 == 0 ? 0.0 : angle(rng));
+    double want = INFINITY;
+    for (const auto& s : segs) want = std::min(want, m.distance_to_segment(p, s.p0, s.p1));
+    const double radius = 5.0 + 500.0 * (u(rng) + 1.2);
+    const double got = index.metric_distance(p, m, radius);
+    if (want <= radius) ASSERT_DOUBLE_EQ(got, want) << k;
+    else ASSERT_TRUE(std::isinf(got)) << k;
+  }
+}
+
 TEST(SegmentIndex, ContainsMatchesBruteForceEvenOdd) {
   std::mt19937 rng(9);
   const auto segs = star_with_hole(rng);

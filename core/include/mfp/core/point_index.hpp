@@ -1,9 +1,12 @@
 // PointIndex: a dynamic bucket quadtree over points of parametric space, for the box
-// queries of the generator (nodes inside a metric ellipse, whose bounding box can be
-// stretched and graded). Insertion, removal and queries cost O(depth + reported); the
-// tree adapts to grading, unlike a uniform grid. Not thread-safe for concurrent writes.
+// queries of the generator (nodes inside a metric ellipse, stretched and graded).
+// Insertion, removal and queries cost O(depth + reported); the tree adapts to grading,
+// unlike a uniform grid. The ellipse query prunes every cell the ellipse misses, so a thin
+// rotated ellipse (anisotropy 1e4 at 45 degrees) visits the cells along it, not its
+// bounding box. Not thread-safe for concurrent writes.
 #pragma once
 
+#include "mfp/core/metric.hpp"
 #include "mfp/core/types.hpp"
 
 #include <cstdint>
@@ -50,6 +53,41 @@ class PointIndex {
     }
     return true;
   }
+
+  // Calls visit(id, position) for every stored point q with (q - c)^T M (q - c) <= r^2, in
+  // the same order as query_box over the ellipse's bounding box would, and stops as soon as
+  // visit returns false (returns false then).
+  template <class Visit>
+  bool query_ellipse_until(const Vec2& c, const Metric2& m, double r, Visit&& visit) const {
+    if (nodes_.empty()) return true;
+    const double r2 = r * r;
+    int stack[128];
+    int top = 0;
+    stack[top++] = 0;
+    while (top > 0) {
+      const Node& node = nodes_[stack[--top]];
+      // The slack keeps a point on the ellipse itself despite rounding in the cell's bound.
+      if (min_over_box(m, c, node.box) > r2 * (1.0 + 1e-9)) continue;
+      if (node.first_child < 0) {
+        for (const Entry& e : node.entries)
+          if (m.length_squared(e.p - c) <= r2 && !visit(e.id, e.p)) return false;
+      } else {
+        for (int k = 0; k < 4; ++k) stack[top++] = node.first_child + k;
+      }
+    }
+    return true;
+  }
+  template <class Visit>
+  void query_ellipse(const Vec2& c, const Metric2& m, double r, Visit&& visit) const {
+    query_ellipse_until(c, m, r, [&](int id, const Vec2& p) {
+      visit(id, p);
+      return true;
+    });
+  }
+
+  // min over q in the box of (q - c)^T M (q - c), M positive definite: 0 with c inside the
+  // box, else the smallest of the minima along its four sides (one clamped parabola each).
+  static double min_over_box(const Metric2& m, const Vec2& c, const Box2& box);
 
  private:
   struct Entry {

@@ -3,7 +3,10 @@
 //  - does a segment [p, q] cross the boundary?
 //  - what is the metric distance from a point to the nearest boundary segment?
 //  - is a point strictly inside the domain (ray casting)?
-// Every query is const and thread-safe.
+// Queries visit only the grid cells along the query segment, or inside the query ellipse
+// (row by row), not their bounding boxes: a long diagonal edge or a thin rotated ellipse
+// (anisotropy 1e4) costs its length in cells, not its box's area. Every query is const and
+// thread-safe.
 #pragma once
 
 #include "mfp/core/metric.hpp"
@@ -47,8 +50,16 @@ class SegmentIndex {
   bool contains(const Vec2& p) const;
 
  private:
+  // Calls visit(segment) for the segments of the cells in columns [c0, c1] of row r; false
+  // from visit stops and returns false.
   template <class Visit>
-  void visit_box(const Box2& box, Visit&& visit) const;
+  bool visit_row(int r, int c0, int c1, Visit&& visit) const;
+  // The cells that [p, q] passes through (with one cell of margin), row by row.
+  template <class Visit>
+  void visit_along(const Vec2& p, const Vec2& q, Visit&& visit) const;
+  // The cells that the ellipse (d^T M d <= radius^2 around p) overlaps (one cell of margin).
+  template <class Visit>
+  void visit_ellipse(const Vec2& p, const Metric2& m, double radius, Visit&& visit) const;
   int column(double x) const;
   int row(double y) const;
 
