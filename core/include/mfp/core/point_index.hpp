@@ -9,6 +9,7 @@
 #include "mfp/core/metric.hpp"
 #include "mfp/core/types.hpp"
 
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -61,13 +62,20 @@ class PointIndex {
   bool query_ellipse_until(const Vec2& c, const Metric2& m, double r, Visit&& visit) const {
     if (nodes_.empty()) return true;
     const double r2 = r * r;
+    const Vec2 half = m.ellipse_half_widths(r);
+    const Box2 box = Box2::around(c, half.x(), half.y());
+    // The exact cell test pays where the ellipse fills little of its bounding box (stretched
+    // and rotated: box / ellipse area = 4 hx hy sqrt(det M) / (pi r^2) > 2); elsewhere the
+    // box test is as selective and cheaper.
+    const bool thin = 4.0 * half.x() * half.y() * std::sqrt(m.det()) > 2.0 * 3.14159 * r2;
     int stack[128];
     int top = 0;
     stack[top++] = 0;
     while (top > 0) {
       const Node& node = nodes_[stack[--top]];
+      if (!node.box.overlaps(box)) continue;
       // The slack keeps a point on the ellipse itself despite rounding in the cell's bound.
-      if (min_over_box(m, c, node.box) > r2 * (1.0 + 1e-9)) continue;
+      if (thin && min_over_box(m, c, node.box) > r2 * (1.0 + 1e-9)) continue;
       if (node.first_child < 0) {
         for (const Entry& e : node.entries)
           if (m.length_squared(e.p - c) <= r2 && !visit(e.id, e.p)) return false;
