@@ -8,6 +8,7 @@
 #include "yaml_util.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -439,6 +440,23 @@ class CaseReader {
 
 }  // namespace
 
+namespace {
+// The YAML parser quotes the offending bytes; keep the one-line message printable.
+std::string printable(const std::string& s) {
+  std::string out;
+  for (const unsigned char ch : s) {
+    if (ch >= 0x20 && ch < 0x7f) {
+      out += static_cast<char>(ch);
+    } else {
+      char hex[8];
+      std::snprintf(hex, sizeof hex, "\\x%02x", ch);
+      out += hex;
+    }
+  }
+  return out;
+}
+}  // namespace
+
 Case parse_case(const std::string& text, const std::string& path) {
   Case c;
   c.file = path;
@@ -446,7 +464,7 @@ Case parse_case(const std::string& text, const std::string& path) {
   try {
     root = YAML::Load(text);
   } catch (const YAML::Exception& e) {
-    throw InputError({path, e.mark.line + 1, e.mark.column + 1, ""}, "YAML syntax error: " + e.msg);
+    throw InputError({path, e.mark.line + 1, e.mark.column + 1, ""}, "YAML syntax error: " + printable(e.msg));
   }
   if (!root.IsMap()) throw InputError({path, 1, 1, ""}, "a case file is a map of sections (geometry, metric, ...)");
   CaseReader(path, c).read(root);

@@ -120,6 +120,7 @@ TEST_P(CliBadInput, OneLineExitTwoNoOutput) {
     const CliRun r = run_mfp(std::string(command) + " " + path + out_flag, dir);
     EXPECT_EQ(r.code, 2) << command << ": " << r.err;
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_TRUE(std::all_of(r.err.begin(), r.err.end(), [](char ch) { return ch == '\n' || (ch >= 0x20 && ch < 0x7f); })) << r.err;
     const std::string where = bc.line > 0 ? ":" + std::to_string(bc.line) + ":" : std::string(":");
     EXPECT_NE(r.err.find(where), std::string::npos) << "line " << bc.line << " in: " << r.err;
     EXPECT_NE(r.err.find(bc.key), std::string::npos) << r.err;
@@ -167,7 +168,11 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"duplicate-key", with_metric("metric: {h: 0.1}\nmetric: {h: 0.2}\n"), 7, "metric", "duplicate key 'metric' (first given on line 6)"},
         BadCase{"duplicate-nested-key", with_metric("metric: {h: 0.1}\ngenerator: {max_points: 100, max_points: 200}\n"), 7,
                 "generator.max_points", "duplicate key"},
-        BadCase{"non-scalar-key", with_metric("metric: {h: 0.1}\n? [a, b]\n: 1\n"), 7, "", "expected a key name"}),
+        BadCase{"non-scalar-key", with_metric("metric: {h: 0.1}\n? [a, b]\n: 1\n"), 7, "", "expected a key name"},
+        BadCase{"yaml-syntax", with_metric("metric: {h: 0.1\n"), 7, "", "YAML syntax error"},
+        BadCase{"empty-file", "", 1, "", "a case file is a map of sections"},
+        BadCase{"not-a-map", "- geometry\n- metric\n", 1, "", "a case file is a map of sections"},
+        BadCase{"binary-garbage", std::string("\x7f" "ELF\x02\x01\x01\0\0\0", 10), 1, "", "YAML syntax error: unknown escape character: \\x00"}),
     bad_case_name);
 
 TEST(Cli, BadFlagsAndMissingFilesExitTwo) {
