@@ -34,6 +34,7 @@ mfp_test(e2e_test
   e2e/cases_test.cpp
   e2e/cli_test.cpp
   e2e/reliability_test.cpp
+  e2e/benchmarks_test.cpp
   e2e/robustness_test.cpp
   e2e/solver_test.cpp
   e2e/surface_cases_test.cpp)

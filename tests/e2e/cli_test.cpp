@@ -108,25 +108,30 @@ TEST(Cli, RefusesABoundaryThatNeedsTooManyNodes) {
   EXPECT_FALSE(std::filesystem::exists(dir / "out"));
 }
 
+// The answer to bad input: exit code 2, one printable line on stderr naming the file, the
+// line (when bc.line > 0) and the key, and no output folder. The message is recorded in the
+// test report (--gtest_output=json), from which docs/reliability.md's table is made.
+void expect_refused(const std::string& command, const BadCase& bc) {
+  const auto dir = test::temp_dir("cli-" + command + "-bad-" + bc.name);
+  const std::string path = test::write_file(dir / "case.yaml", bc.yaml);
+  test::write_file(dir / "bad.csv", "x,y,m11,m12,m22\n0,0,1,0\n");
+  const std::string out_flag = command == "check" ? "" : " -o " + (dir / "out").string();
+  const CliRun r = run_mfp(command + " " + path + out_flag, dir);
+  ::testing::Test::RecordProperty("message_" + command, r.err.substr(0, r.err.find('\n')));
+  EXPECT_EQ(r.code, 2) << command << ": " << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_TRUE(std::all_of(r.err.begin(), r.err.end(), [](char ch) { return ch == '\n' || (ch >= 0x20 && ch < 0x7f); })) << r.err;
+  const std::string where = bc.line > 0 ? ":" + std::to_string(bc.line) + ":" : std::string(":");
+  EXPECT_NE(r.err.find(where), std::string::npos) << "line " << bc.line << " in: " << r.err;
+  EXPECT_NE(r.err.find(bc.key), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find(bc.text), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "out")) << "output written for a bad case";
+}
+
 class CliBadInput : public ::testing::TestWithParam<BadCase> {};
 
 TEST_P(CliBadInput, OneLineExitTwoNoOutput) {
-  const BadCase& bc = GetParam();
-  const auto dir = test::temp_dir(std::string("cli-bad-") + bc.name);
-  const std::string path = test::write_file(dir / "case.yaml", bc.yaml);
-  test::write_file(dir / "bad.csv", "x,y,m11,m12,m22\n0,0,1,0\n");
-  for (const char* command : {"generate", "check"}) {
-    const std::string out_flag = std::string(command) == "generate" ? " -o " + (dir / "out").string() : "";
-    const CliRun r = run_mfp(std::string(command) + " " + path + out_flag, dir);
-    EXPECT_EQ(r.code, 2) << command << ": " << r.err;
-    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
-    EXPECT_TRUE(std::all_of(r.err.begin(), r.err.end(), [](char ch) { return ch == '\n' || (ch >= 0x20 && ch < 0x7f); })) << r.err;
-    const std::string where = bc.line > 0 ? ":" + std::to_string(bc.line) + ":" : std::string(":");
-    EXPECT_NE(r.err.find(where), std::string::npos) << "line " << bc.line << " in: " << r.err;
-    EXPECT_NE(r.err.find(bc.key), std::string::npos) << r.err;
-    EXPECT_NE(r.err.find(bc.text), std::string::npos) << r.err;
-    EXPECT_FALSE(std::filesystem::exists(dir / "out")) << "output written for a bad case";
-  }
+  for (const char* command : {"generate", "check"}) expect_refused(command, GetParam());
 }
 
 const std::string kCurveAB = "    - {id: a, type: polyline, points: [[0,0],[1,0],[1,1],[0,1]], closed: true}\n";
@@ -254,17 +259,6 @@ INSTANTIATE_TEST_SUITE_P(
     bad_case_name);
 
 // `mfp COMMAND case`: exit 2, one line naming file:line, the key and the reason, no output.
-void expect_refused(const std::string& command, const BadCase& bc) {
-  const auto dir = test::temp_dir("cli-" + command + "-bad-" + bc.name);
-  const std::string path = test::write_file(dir / "case.yaml", bc.yaml);
-  const CliRun r = run_mfp(command + " " + path + " -o " + (dir / "out").string(), dir);
-  EXPECT_EQ(r.code, 2) << r.err;
-  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
-  EXPECT_NE(r.err.find(":" + std::to_string(bc.line) + ":"), std::string::npos) << "line " << bc.line << " in: " << r.err;
-  EXPECT_NE(r.err.find(bc.key), std::string::npos) << r.err;
-  EXPECT_NE(r.err.find(bc.text), std::string::npos) << r.err;
-  EXPECT_FALSE(std::filesystem::exists(dir / "out"));
-}
 
 class CliSolveBadInput : public ::testing::TestWithParam<BadCase> {};
 
@@ -465,6 +459,19 @@ TEST(CliAdapt, TimeLimitStopsBeforeALevelThatWouldPassIt) {
   EXPECT_TRUE(std::filesystem::exists(dir / "out" / "level-00" / "level.json"));
   EXPECT_FALSE(std::filesystem::exists(dir / "out" / "level-01"));
   EXPECT_EQ(csv_rows(dir / "out" / "convergence.csv").size(), 1u);
+}
+
+TEST(CliAdapt, PointBudgetStopsBeforeALevelThatWouldPassIt) {
+  const auto dir = test::temp_dir("cli-adapt-budget");
+  std::string text = small_lshape(6);
+  text.replace(text.find("max_points: 60000"), 17, "max_points: 1000");
+  const std::string path = test::write_file(dir / "lshape.yaml", text);
+  const CliRun r = run_mfp("adapt " + path + " -o " + (dir / "out").string(), dir);
+  ASSERT_EQ(r.code, 0) << r.err;
+  // Level 0 has 345 points and aims at 690; level 1 (about 700) would aim at about 1400.
+  EXPECT_NE(r.out.find("stopped: point budget (the next level would aim at"), std::string::npos) << r.out;
+  EXPECT_EQ(csv_rows(dir / "out" / "convergence.csv").size(), 2u);
+  EXPECT_FALSE(std::filesystem::exists(dir / "out" / "level-02"));
 }
 
 TEST(CliBench, AdaptiveCasesGetTheAdaptiveAgainstUniformTable) {
