@@ -3,7 +3,9 @@
 #include "mfp/adapt/metric_ops.hpp"
 #include "mfp/solver/shape_functions.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <numbers>
 
 namespace mfp::adapt {
 
@@ -53,6 +55,62 @@ std::vector<std::vector<std::pair<int, double>>> directional_errors(const core::
     for (std::size_t k = 1; k < st.size(); ++k) {
       const core::Vec2 d = cloud.uv[st[k]] - cloud.uv[i];
       out[i].emplace_back(st[k], 0.5 * h.length_squared(d));
+    }
+  }
+  return out;
+}
+
+std::vector<CubicForm> recover_cubic_forms(const core::PointCloud& cloud, const solver::StencilBuilder& builder,
+                                           const std::vector<double>& u, int stencil_size) {
+  const int n = static_cast<int>(cloud.size());
+  std::vector<CubicForm> out(n);
+#pragma omp parallel for schedule(dynamic, 256)
+  for (int i = 0; i < n; ++i) {
+    int size = stencil_size;
+    for (int attempt = 0; attempt < 3; ++attempt, size = size * 3 / 2) {
+      const std::vector<int> st = builder.build(i, size);
+      std::vector<core::Vec2> pts;
+      for (int j : st) pts.push_back(cloud.uv[j]);
+      const solver::WlsFit fit = solver::wls_fit(pts, cloud.metric[i], 15, 0.5);
+      if (!fit.full_rank) continue;
+      out[i].L = fit.L;
+      for (int k = 0; k < 9; ++k) {
+        double a = 0.0;
+        for (std::size_t j = 0; j < st.size(); ++j) a += fit.coefficients(6 + k, static_cast<int>(j)) * u[st[j]];
+        out[i].a[k] = a;
+      }
+      break;
+    }
+  }
+  return out;
+}
+
+std::vector<std::vector<std::pair<int, double>>> cubic_directional_errors(const core::PointCloud& cloud,
+                                                                          const solver::StencilBuilder& builder,
+                                                                          const std::vector<CubicForm>& forms,
+                                                                          bool anisotropic, int stencil_size) {
+  const int n = static_cast<int>(cloud.size());
+  // |T| along unit directions, sampled: its maximum per node and over the cloud.
+  constexpr int kDirections = 24;
+  std::vector<double> t_max(n, 0.0);
+#pragma omp parallel for schedule(dynamic, 256)
+  for (int i = 0; i < n; ++i)
+    for (int k = 0; k < kDirections; ++k) {
+      const double angle = std::numbers::pi * k / kDirections;
+      t_max[i] = std::max(t_max[i], std::abs(forms[i](core::Vec2(std::cos(angle), std::sin(angle)))));
+    }
+  double scale = 0.0;
+  for (double t : t_max) scale = std::max(scale, t);
+  const double floor = 1e-8 * (scale > 0.0 ? scale : 1.0);
+  std::vector<std::vector<std::pair<int, double>>> out(n);
+#pragma omp parallel for schedule(dynamic, 256)
+  for (int i = 0; i < n; ++i) {
+    const std::vector<int> st = builder.build(i, stencil_size);
+    for (std::size_t k = 1; k < st.size(); ++k) {
+      const core::Vec2 d = cloud.uv[st[k]] - cloud.uv[i];
+      const double len3 = std::pow(d.norm(), 3.0);
+      const double t = anisotropic ? std::abs(forms[i](d)) : t_max[i] * len3;
+      out[i].emplace_back(st[k], std::pow(std::max(t, floor * len3), 2.0 / 3.0));
     }
   }
   return out;

@@ -18,6 +18,7 @@ std::string AdaptOptions::validate() const {
   else if (!(target_error >= 0.0)) out << "target_error = " << target_error << " must be >= 0";
   else if (max_points < 1) out << "max_points must be >= 1";
   else if (!(lp > 0.0)) out << "lp = " << lp << " must be > 0";
+  else if (metric_order != 2 && metric_order != 3) out << "metric_order = " << metric_order << " must be 2 or 3";
   else if (!(h_min >= 0.0)) out << "h_min = " << h_min << " must be >= 0";
   else if (!(h_max >= 0.0)) out << "h_max = " << h_max << " must be >= 0";
   else if (h_min > 0.0 && h_max > 0.0 && h_min > h_max) out << "h_min = " << h_min << " must not exceed h_max = " << h_max;
@@ -164,8 +165,9 @@ AdaptResult run_adaptive(const AdaptInputs& in, const std::function<void(const L
       phase(level, "estimate");
       const std::vector<double>& values = o.estimator == Estimator::Exact && exact_known ? r.exact : r.uh_corrected;
       const solver::StencilBuilder stencils(r.cloud);
-      const auto hessians = recover_hessians(r.cloud, stencils, values);
-      const auto edges = directional_errors(r.cloud, stencils, hessians, o.anisotropic);
+      const auto edges = o.metric_order == 3
+                             ? cubic_directional_errors(r.cloud, stencils, recover_cubic_forms(r.cloud, stencils, values), o.anisotropic)
+                             : directional_errors(r.cloud, stencils, recover_hessians(r.cloud, stencils, values), o.anisotropic);
       r.t_estimate += clock.seconds();
       phase(level, "fit");
       clock.restart();
@@ -191,7 +193,7 @@ AdaptResult run_adaptive(const AdaptInputs& in, const std::function<void(const L
       double area_sum = 0.0;
       for (std::size_t i = 0; i < n; ++i) area_sum += area[i] = 1.0 / std::sqrt(r.cloud.metric[i].det());
       for (double& a : area) a *= domain.area() / area_sum;
-      r.next = lp_normalize(fitted, area, o.growth * static_cast<double>(n), o.lp);
+      r.next = lp_normalize(fitted, area, o.growth * static_cast<double>(n), o.lp, o.metric_order);
       for (auto& m : r.next) m = clip(m, h_min, h_max, o.max_anisotropy);
       std::vector<std::pair<int, int>> pairs;
       for (std::size_t i = 0; i < n; ++i)

@@ -14,10 +14,12 @@ Metric2 absolute(const Eigen::Matrix2d& h, double floor) {
   return Metric2::from_matrix(es.eigenvectors() * l.asDiagonal() * es.eigenvectors().transpose());
 }
 
-std::vector<Metric2> lp_normalize(const std::vector<Metric2>& m, const std::vector<double>& area, double target, double p) {
+std::vector<Metric2> lp_normalize(const std::vector<Metric2>& m, const std::vector<double>& area, double target, double p,
+                                  int order) {
   // p = inf is the limit: integrand det^(1/2), no local det factor (M = c |H|).
   const bool inf = std::isinf(p);
-  const double e_int = inf ? 0.5 : p / (2.0 * p + 2.0), e_loc = inf ? 0.0 : -1.0 / (2.0 * p + 2.0);
+  const double mp = order * p;
+  const double e_int = inf ? 0.5 : mp / (2.0 * (mp + 2.0)), e_loc = inf ? 0.0 : -1.0 / (mp + 2.0);
   double integral = 0.0;
   for (std::size_t i = 0; i < m.size(); ++i) integral += std::pow(m[i].det(), e_int) * area[i];
   std::vector<Metric2> out(m.size());

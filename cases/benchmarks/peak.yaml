@@ -22,5 +22,11 @@ adapt:
   # the points more evenly than the default lp = 4 and reaches a lower max error
   # (docs/adapt.md, "Choosing lp").
   lp: 1
+  # The metric from third (and fourth) derivatives, the error of the solver's quadratic
+  # basis: the Hessian leaves the inflection ring r = 0.022 coarse (u'' = 0 there), where the
+  # error is largest. Isotropic: on this round peak the stretched clouds cost the collocation
+  # more accuracy than they save points (docs/adapt.md, "Choosing the metric's order").
+  metric_order: 3
+  anisotropic: false
 output:
   dir: out/peak

@@ -350,15 +350,15 @@ class CaseReader {
       o.linear_solver = static_cast<solver::LinearSolverKind>(choice("linear_solver", {"auto", "direct", "iterative"}));
     if (g["stabilization"])
       o.stabilization = choice("stabilization", {"fic", "none"}) == 0 ? solver::Stabilization::Fic : solver::Stabilization::None;
-    if (g["stencil_size"]) o.stencil_size = static_cast<int>(yaml_.integer(g["stencil_size"], "solver.stencil_size"));
-    if (g["max_iterations"]) o.max_iterations = static_cast<int>(yaml_.integer(g["max_iterations"], "solver.max_iterations"));
+    if (g["stencil_size"]) o.stencil_size = yaml_.small_integer(g["stencil_size"], "solver.stencil_size");
+    if (g["max_iterations"]) o.max_iterations = yaml_.small_integer(g["max_iterations"], "solver.max_iterations");
     if (g["direct_limit"]) o.direct_limit = static_cast<std::size_t>(std::max(0LL, yaml_.integer(g["direct_limit"], "solver.direct_limit")));
     if (g["max_condition"]) o.max_condition = yaml_.number(g["max_condition"], "solver.max_condition");
     if (g["tolerance"]) o.tolerance = yaml_.number(g["tolerance"], "solver.tolerance");
     if (g["crosswind"]) o.crosswind = yaml_.number(g["crosswind"], "solver.crosswind");
     if (g["weight_width"]) o.weight_width = yaml_.number(g["weight_width"], "solver.weight_width");
     if (g["ilut_drop"]) o.ilut_drop = yaml_.number(g["ilut_drop"], "solver.ilut_drop");
-    if (g["ilut_fill"]) o.ilut_fill = static_cast<int>(yaml_.integer(g["ilut_fill"], "solver.ilut_fill"));
+    if (g["ilut_fill"]) o.ilut_fill = yaml_.small_integer(g["ilut_fill"], "solver.ilut_fill");
     const std::string why = o.validate();
     if (!why.empty()) {
       const std::string field = why.substr(0, why.find(' '));
@@ -368,7 +368,7 @@ class CaseReader {
   }
 
   void read_adapt(const YAML::Node& g) {
-    yaml_.expect_map(g, "adapt", {"levels", "target_error", "max_points", "estimator", "norm", "lp", "h_min", "h_max",
+    yaml_.expect_map(g, "adapt", {"levels", "target_error", "max_points", "estimator", "norm", "lp", "metric_order", "h_min", "h_max",
                                   "max_anisotropy", "gradation", "mode", "anisotropic", "growth", "coupling", "time_limit",
                                   "baseline"});
     note(g, "adapt");
@@ -392,7 +392,8 @@ class CaseReader {
         field = yaml_.number(g[k], std::string("adapt.") + k);
       }
     };
-    if (g["levels"]) o.levels = static_cast<int>(yaml_.integer(g["levels"], "adapt.levels"));
+    if (g["levels"]) o.levels = yaml_.small_integer(g["levels"], "adapt.levels");
+    if (g["metric_order"]) o.metric_order = yaml_.small_integer(g["metric_order"], "adapt.metric_order");
     if (g["max_points"]) {
       const long long v = yaml_.integer(g["max_points"], "adapt.max_points");
       if (v < 1) yaml_.fail(g["max_points"], "adapt.max_points", "max_points must be >= 1");

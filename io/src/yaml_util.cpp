@@ -88,6 +88,13 @@ long long YamlReader::integer(const YAML::Node& node, const std::string& key) co
   return static_cast<long long>(v);
 }
 
+int YamlReader::small_integer(const YAML::Node& node, const std::string& key) const {
+  const long long v = integer(node, key);
+  if (v < -1'000'000'000LL || v > 1'000'000'000LL)
+    fail(node, key, "expected a whole number of at most 1e9 in size, got '" + node.Scalar() + "'");
+  return static_cast<int>(v);
+}
+
 bool YamlReader::boolean(const YAML::Node& node, const std::string& key) const {
   if (node.IsScalar()) {
     const std::string s = node.Scalar();

@@ -28,6 +28,8 @@ class YamlReader {
 
   double number(const YAML::Node& node, const std::string& key) const;
   long long integer(const YAML::Node& node, const std::string& key) const;
+  // A whole number that fits an int (|v| <= 1e9); the range checks of the key come after.
+  int small_integer(const YAML::Node& node, const std::string& key) const;
   bool boolean(const YAML::Node& node, const std::string& key) const;
   std::string string(const YAML::Node& node, const std::string& key) const;
   // A scalar as expression text (numbers stay as written).

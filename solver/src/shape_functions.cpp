@@ -6,7 +6,7 @@
 
 namespace mfp::solver {
 
-ShapeWeights wls_weights(const std::vector<core::Vec2>& points, const core::Metric2& metric, int m, double width) {
+WlsFit wls_fit(const std::vector<core::Vec2>& points, const core::Metric2& metric, int m, double width) {
   const int n = static_cast<int>(points.size());
   const Eigen::Matrix2d L = metric.sqrt().matrix();
   Eigen::MatrixXd B(n, m);
@@ -24,17 +24,31 @@ ShapeWeights wls_weights(const std::vector<core::Vec2>& points, const core::Metr
     const double w = (std::exp(-(d / c) * (d / c)) - tail) / (1.0 - tail);
     sqrt_w(j) = std::sqrt(w);
     const double x = xi[j].x(), y = xi[j].y();
-    double row[10] = {1.0, x, y, x * x, x * y, y * y, x * x * x, x * x * y, x * y * y, y * y * y};
+    const double row[15] = {1.0,       x,         y,         x * x,         x * y,         y * y,         x * x * x,    x * x * y,
+                            x * y * y, y * y * y, x * x * x * x, x * x * x * y, x * x * y * y, x * y * y * y, y * y * y * y};
     for (int k = 0; k < m; ++k) B(j, k) = sqrt_w(j) * row[k];
   }
-  ShapeWeights out;
+  WlsFit out;
+  out.L = L;
   const Eigen::JacobiSVD<Eigen::MatrixXd> svd(B, Eigen::ComputeThinU | Eigen::ComputeThinV);
   const auto& s = svd.singularValues();
   out.condition = s(m - 1) > 0.0 ? s(0) / s(m - 1) : INFINITY;
   out.full_rank = n >= m && s(m - 1) > 1e-13 * s(0);
   if (!out.full_rank) return out;
   // Coefficients a = V S^-1 U^T W^(1/2) u: row k of A is the weight vector of a_k.
-  const Eigen::MatrixXd A = svd.matrixV() * s.cwiseInverse().asDiagonal() * svd.matrixU().transpose() * sqrt_w.asDiagonal();
+  out.coefficients = svd.matrixV() * s.cwiseInverse().asDiagonal() * svd.matrixU().transpose() * sqrt_w.asDiagonal();
+  return out;
+}
+
+ShapeWeights wls_weights(const std::vector<core::Vec2>& points, const core::Metric2& metric, int m, double width) {
+  const int n = static_cast<int>(points.size());
+  const WlsFit fit = wls_fit(points, metric, m, width);
+  ShapeWeights out;
+  out.condition = fit.condition;
+  out.full_rank = fit.full_rank;
+  if (!out.full_rank) return out;
+  const Eigen::MatrixXd& A = fit.coefficients;
+  const Eigen::Matrix2d& L = fit.L;
   // Derivatives at xi = 0 in xi, then in x: grad_x = L grad_xi, H_x = L H_xi L (L symmetric).
   const Eigen::RowVectorXd u = A.row(0), ux = A.row(1), uy = A.row(2);
   const Eigen::RowVectorXd uxx = 2.0 * A.row(3), uxy = A.row(4), uyy = 2.0 * A.row(5);

@@ -78,5 +78,28 @@ TEST(Benchmarks, BoundaryLayerAnisotropicNeedsHalfThePointsOfIsotropic) {
   EXPECT_GE(layer[layer.size() / 2], 10.0) << "median h1/h2 in the layers";
 }
 
+// Peak: the adaptive run (cases/benchmarks/peak.yaml: isotropic, third-derivative metric,
+// lp 1) reaches a max error of 1e-3 with at most a quarter of the points the uniform run
+// needs. The uniform run still has more than 1e-3 at 103173 points, so it needs more than
+// that; the adaptive run must reach 1e-3 below a quarter of it.
+TEST(Benchmarks, PeakReachesOneThousandthWithAQuarterOfTheUniformPoints) {
+  const auto dir = test::temp_dir("bench-peak");
+  std::string text = slurp(test::source_path("cases/benchmarks/peak.yaml"));
+  text.replace(text.find("levels: 8"), 9, "levels: 5");
+  const std::string adaptive = test::write_file(dir / "adaptive.yaml", text);
+  text.replace(text.find("max_points: 60000"), 17, "max_points: 150000\n  mode: uniform");
+  const std::string uniform = test::write_file(dir / "uniform.yaml", text);
+  ASSERT_EQ(run_mfp("adapt " + adaptive + " -o " + (dir / "adaptive").string() + " --no-progress", dir).code, 0);
+  ASSERT_EQ(run_mfp("adapt " + uniform + " -o " + (dir / "uniform").string() + " --no-progress", dir).code, 0);
+  const auto a = table(dir / "adaptive"), u = table(dir / "uniform");
+  ASSERT_EQ(u.size(), 5u);
+  EXPECT_GT(u.back().err_max, 1e-3) << "the uniform run reached 1e-3 at " << u.back().points << " points";
+  const double needed = points_for(a, 1e-3);
+  RecordProperty("adaptive_points_for_1e-3", std::to_string(needed));
+  EXPECT_LE(needed, u.back().points / 4.0) << "adaptive: " << needed << " points for 1e-3; uniform: more than " << u.back().points;
+  // The adaptive error falls level after level from level 2 on.
+  for (std::size_t k = 3; k < a.size(); ++k) EXPECT_LT(a[k].err_max, a[k - 1].err_max) << "level " << k;
+}
+
 }  // namespace
 }  // namespace mfp

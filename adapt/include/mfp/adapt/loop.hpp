@@ -25,7 +25,8 @@ struct AdaptOptions {
   std::size_t max_points = 200'000;  // stop before a level would exceed this many points
   Estimator estimator = Estimator::Recovery;
   Norm norm = Norm::Max;          // the norm of the stopping test and of the report's headline error
-  double lp = 4.0;                // p of the Lp-optimal normalisation (> 0)
+  double lp = 4.0;                // p of the Lp-optimal normalisation (> 0, or infinity)
+  int metric_order = 2;           // derivatives that drive the metric: 2 (Hessian) or 3 (third derivatives)
   double h_min = 0.0;             // smallest spacing (0: 1e-5 x model size)
   double h_max = 0.0;             // largest spacing (0: 0.1 x model size)
   double max_anisotropy = 100.0;  // largest h1 / h2 (>= 1)

@@ -21,8 +21,12 @@ Metric2 absolute(const Eigen::Matrix2d& h, double floor);
 // with the integral as sum_i det(M_i)^(p/(2p+2)) area_i. The result is independent of the
 // scale of the input and its integral of sqrt(det M) equals N. p = infinity gives the limit
 // M_i = N (int det(M)^(1/2))^(-1) M_i (the L-infinity-optimal metric).
+//
+// order m: the metrics describe an error of order m along an edge, e ~ (d^T M d)^(m/2)
+// (2: M ~ |H|; 3: fitted to third derivatives). The exponents are then
+// -1/(m p + 2) locally and m p / (2 (m p + 2)) in the integral (m = 2 gives the above).
 std::vector<Metric2> lp_normalize(const std::vector<Metric2>& m, const std::vector<double>& area, double target_points,
-                                  double p);
+                                  double p, int order = 2);
 
 // Clamps the spacings of a metric into [h_min, h_max] and its anisotropy h1/h2 to at most
 // max_anisotropy (by shrinking the larger spacing).

@@ -34,4 +34,16 @@ struct ShapeWeights {
 ShapeWeights wls_weights(const std::vector<core::Vec2>& points, const core::Metric2& metric, int basis_size,
                          double width = 0.15);
 
+// The fit behind wls_weights, for any basis up to quartic: coefficients(k, j) is the weight
+// of node j in the k-th coefficient of the polynomial in xi = L (x - x0), L = M^(1/2), the
+// basis in the order 1, x, y, x^2, xy, y^2, x^3, x^2 y, x y^2, y^3, x^4, x^3 y, x^2 y^2,
+// x y^3, y^4 (basis_size 6, 10 or 15). The recovery of derivatives for adaptation uses it.
+struct WlsFit {
+  Eigen::MatrixXd coefficients;  // basis_size x stencil size (empty when not full rank)
+  Eigen::Matrix2d L;             // M^(1/2)
+  double condition = 0.0;
+  bool full_rank = false;
+};
+WlsFit wls_fit(const std::vector<core::Vec2>& points, const core::Metric2& metric, int basis_size, double width);
+
 }  // namespace mfp::solver
