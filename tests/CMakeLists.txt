@@ -46,5 +46,6 @@ mfp_test(solver_test
 target_link_libraries(solver_test PRIVATE mfp_solver)
 
 mfp_test(adapt_test
-  unit/adapt/metric_ops_test.cpp)
-target_link_libraries(adapt_test PRIVATE mfp_adapt)
+  unit/adapt/metric_ops_test.cpp
+  unit/adapt/estimate_test.cpp)
+target_link_libraries(adapt_test PRIVATE mfp_adapt mfp_solver)

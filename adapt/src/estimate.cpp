@@ -9,10 +9,13 @@
 
 namespace mfp::adapt {
 
-std::vector<Eigen::Matrix2d> recover_hessians(const core::PointCloud& cloud, const solver::StencilBuilder& builder,
-                                              const std::vector<double>& u, int stencil_size) {
+namespace {
+
+// For every node (in parallel): the stencil of stencil_size nodes, grown by half twice when
+// the fit is rank deficient; fit(i, stencil, points) returns whether it succeeded.
+template <class Fit>
+void fit_at_every_node(const core::PointCloud& cloud, const solver::StencilBuilder& builder, int stencil_size, Fit&& fit) {
   const int n = static_cast<int>(cloud.size());
-  std::vector<Eigen::Matrix2d> out(n, Eigen::Matrix2d::Zero());
 #pragma omp parallel for schedule(dynamic, 256)
   for (int i = 0; i < n; ++i) {
     int size = stencil_size;
@@ -20,18 +23,28 @@ std::vector<Eigen::Matrix2d> recover_hessians(const core::PointCloud& cloud, con
       const std::vector<int> st = builder.build(i, size);
       std::vector<core::Vec2> pts;
       for (int j : st) pts.push_back(cloud.uv[j]);
-      const solver::ShapeWeights w = solver::wls_weights(pts, cloud.metric[i], 10, 0.5);
-      if (!w.full_rank) continue;
-      double hxx = 0, hxy = 0, hyy = 0;
-      for (std::size_t j = 0; j < st.size(); ++j) {
-        hxx += w.weights(solver::kDxx, static_cast<int>(j)) * u[st[j]];
-        hxy += w.weights(solver::kDxy, static_cast<int>(j)) * u[st[j]];
-        hyy += w.weights(solver::kDyy, static_cast<int>(j)) * u[st[j]];
-      }
-      out[i] << hxx, hxy, hxy, hyy;
-      break;
+      if (fit(i, st, pts)) break;
     }
   }
+}
+
+}  // namespace
+
+std::vector<Eigen::Matrix2d> recover_hessians(const core::PointCloud& cloud, const solver::StencilBuilder& builder,
+                                              const std::vector<double>& u, int stencil_size) {
+  std::vector<Eigen::Matrix2d> out(cloud.size(), Eigen::Matrix2d::Zero());
+  fit_at_every_node(cloud, builder, stencil_size, [&](int i, const std::vector<int>& st, const std::vector<core::Vec2>& pts) {
+    const solver::ShapeWeights w = solver::wls_weights(pts, cloud.metric[i], 10, 0.5);
+    if (!w.full_rank) return false;
+    double hxx = 0, hxy = 0, hyy = 0;
+    for (std::size_t j = 0; j < st.size(); ++j) {
+      hxx += w.weights(solver::kDxx, static_cast<int>(j)) * u[st[j]];
+      hxy += w.weights(solver::kDxy, static_cast<int>(j)) * u[st[j]];
+      hyy += w.weights(solver::kDyy, static_cast<int>(j)) * u[st[j]];
+    }
+    out[i] << hxx, hxy, hxy, hyy;
+    return true;
+  });
   return out;
 }
 
@@ -62,26 +75,18 @@ std::vector<std::vector<std::pair<int, double>>> directional_errors(const core::
 
 std::vector<CubicForm> recover_cubic_forms(const core::PointCloud& cloud, const solver::StencilBuilder& builder,
                                            const std::vector<double>& u, int stencil_size) {
-  const int n = static_cast<int>(cloud.size());
-  std::vector<CubicForm> out(n);
-#pragma omp parallel for schedule(dynamic, 256)
-  for (int i = 0; i < n; ++i) {
-    int size = stencil_size;
-    for (int attempt = 0; attempt < 3; ++attempt, size = size * 3 / 2) {
-      const std::vector<int> st = builder.build(i, size);
-      std::vector<core::Vec2> pts;
-      for (int j : st) pts.push_back(cloud.uv[j]);
-      const solver::WlsFit fit = solver::wls_fit(pts, cloud.metric[i], 15, 0.5);
-      if (!fit.full_rank) continue;
-      out[i].L = fit.L;
-      for (int k = 0; k < 9; ++k) {
-        double a = 0.0;
-        for (std::size_t j = 0; j < st.size(); ++j) a += fit.coefficients(6 + k, static_cast<int>(j)) * u[st[j]];
-        out[i].a[k] = a;
-      }
-      break;
+  std::vector<CubicForm> out(cloud.size());
+  fit_at_every_node(cloud, builder, stencil_size, [&](int i, const std::vector<int>& st, const std::vector<core::Vec2>& pts) {
+    const solver::WlsFit fit = solver::wls_fit(pts, cloud.metric[i], 15, 0.5);
+    if (!fit.full_rank) return false;
+    out[i].L = fit.L;
+    for (int k = 0; k < 9; ++k) {
+      double a = 0.0;
+      for (std::size_t j = 0; j < st.size(); ++j) a += fit.coefficients(6 + k, static_cast<int>(j)) * u[st[j]];
+      out[i].a[k] = a;
     }
-  }
+    return true;
+  });
   return out;
 }
 
@@ -91,7 +96,7 @@ std::vector<std::vector<std::pair<int, double>>> cubic_directional_errors(const 
                                                                           bool anisotropic, int stencil_size) {
   const int n = static_cast<int>(cloud.size());
   // |T| along unit directions, sampled: its maximum per node and over the cloud.
-  constexpr int kDirections = 24;
+  constexpr int kDirections = 180;
   std::vector<double> t_max(n, 0.0);
 #pragma omp parallel for schedule(dynamic, 256)
   for (int i = 0; i < n; ++i)

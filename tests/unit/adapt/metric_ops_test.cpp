@@ -64,16 +64,22 @@ TEST(LpNormalize, HitsTheTargetCount) {
     m.push_back(Metric2::from_spacing(u(rng), u(rng), u(rng)));
     area.push_back(0.002 * u(rng));
   }
-  for (double p : {1.0, 2.0, 4.0, std::numeric_limits<double>::infinity()}) {
-    const auto out = lp_normalize(m, area, 12345.0, p);
+  for (double p : {1.0, 2.0, 4.0, std::numeric_limits<double>::infinity()})
+    for (int order : {2, 3}) {
+    const auto out = lp_normalize(m, area, 12345.0, p, order);
     double count = 0.0;
     for (std::size_t i = 0; i < out.size(); ++i) count += std::sqrt(out[i].det()) * area[i];
     EXPECT_NEAR(count, 12345.0, 1e-9 * 12345.0);
     // Independent of the input's scale.
     std::vector<Metric2> scaled;
     for (const auto& x : m) scaled.push_back(x.scaled(7.0));
-    EXPECT_NEAR(lp_normalize(scaled, area, 12345.0, p)[3].a(), out[3].a(), 1e-9 * out[3].a());
+    EXPECT_NEAR(lp_normalize(scaled, area, 12345.0, p, order)[3].a(), out[3].a(), 1e-9 * out[3].a());
   }
+  // Order 3 weights the local determinant less (exponent -1/(3p+2) against -1/(2p+2)): the
+  // ratio of the largest to the smallest metric's determinant shrinks less.
+  const auto o2 = lp_normalize(m, area, 12345.0, 2.0, 2), o3 = lp_normalize(m, area, 12345.0, 2.0, 3);
+  EXPECT_NEAR(o3[0].det() / o3[1].det(), std::pow(m[0].det() / m[1].det(), 1.0 - 2.0 / 8.0), 1e-9 * o3[0].det() / o3[1].det());
+  EXPECT_NEAR(o2[0].det() / o2[1].det(), std::pow(m[0].det() / m[1].det(), 1.0 - 2.0 / 6.0), 1e-9 * o2[0].det() / o2[1].det());
   // p = inf keeps the shape and the relative size of every metric (one common factor), and
   // is the limit of large p.
   const double inf = std::numeric_limits<double>::infinity();

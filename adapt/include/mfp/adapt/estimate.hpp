@@ -52,7 +52,7 @@ std::vector<CubicForm> recover_cubic_forms(const core::PointCloud& cloud, const 
 
 // e_ij = max(|T_i(d_ij)|, floor)^(2/3) along each stencil edge (12 nearest); the floor is
 // 1e-8 of the largest |T(d)| / |d|^3 times |d|^3. Isotropic: |T| replaced by its maximum over
-// the directions (sampled every 7.5 degrees) times |d|^3.
+// the directions (sampled every degree) times |d|^3.
 std::vector<std::vector<std::pair<int, double>>> cubic_directional_errors(const core::PointCloud& cloud,
                                                                           const solver::StencilBuilder& stencils,
                                                                           const std::vector<CubicForm>& forms,
