@@ -75,24 +75,39 @@ pid_t spawn_mfp(const std::vector<std::string>& args) {
   return rc == 0 ? pid : -1;
 }
 
+// The moments of the kills are set by what the run has written, not by the clock, so that
+// they land inside the run on a loaded or sanitized machine too: as soon as a level's folder
+// appears (its files are being written), and as soon as a level is complete (the next one is
+// being computed).
+struct KillPoint {
+  const char* file;  // relative to the output folder; kill as soon as it exists
+  const char* name;
+};
+
 TEST(Reliability, AKilledRunKeepsItsCompleteLevelsAndResumesToTheSameBytes) {
   const auto dir = test::temp_dir("rel-kill");
   const std::string path = test::write_file(dir / "lshape.yaml", test::small_lshape(5));
-  const auto start = std::chrono::steady_clock::now();
   ASSERT_EQ(run_mfp("adapt " + path + " -o " + (dir / "full").string() + " --no-timings", dir).code, 0);
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
-  // SIGKILL (no handler can run) at several moments of the run, including during a level.
-  int interrupted = 0;
-  for (double fraction : {0.15, 0.4, 0.65, 0.9}) {
-    const fs::path out = dir / ("cut-" + std::to_string(static_cast<int>(100 * fraction)));
+  for (const KillPoint& at : {KillPoint{"level-00", "writing-level-0"}, KillPoint{"level-01/level.json", "computing-level-2"},
+                              KillPoint{"level-03", "writing-level-3"}, KillPoint{"level-03/level.json", "computing-level-4"}}) {
+    const fs::path out = dir / (std::string("cut-") + at.name);
     const pid_t pid = spawn_mfp({"adapt", path, "-o", out.string(), "--no-timings"});
     ASSERT_GT(pid, 0);
-    std::this_thread::sleep_for(std::chrono::duration<double>(fraction * seconds));
-    ::kill(pid, SIGKILL);
     int status = 0;
+    bool exited = false;
+    while (!fs::exists(out / at.file)) {
+      if (::waitpid(pid, &status, WNOHANG) == pid) {
+        exited = true;
+        break;
+      }
+      std::this_thread::sleep_for(std::chrono::microseconds(200));
+    }
+    ASSERT_FALSE(exited) << "mfp ended before " << at.file << " appeared";
+    ::kill(pid, SIGKILL);
     ::waitpid(pid, &status, 0);
-    if (WIFSIGNALED(status)) ++interrupted;
+    // Every kill point comes before the last level, so mfp was still running.
+    EXPECT_TRUE(WIFSIGNALED(status)) << at.name;
 
     // Every level with its level.json is complete: the record reads back and its files are
     // those of the uninterrupted run.
@@ -106,13 +121,11 @@ TEST(Reliability, AKilledRunKeepsItsCompleteLevelsAndResumesToTheSameBytes) {
         for (const char* f : {"cloud.csv", "cloud.vtu", "cloud.svg", "level.json"})
           EXPECT_TRUE(slurp(e.path() / f) == slurp(dir / "full" / e.path().filename() / f)) << e.path() / f;
       }
-    SCOPED_TRACE("killed at " + std::to_string(fraction) + " of the run, " + std::to_string(complete) + " complete levels");
+    SCOPED_TRACE(std::string("killed ") + at.name + ", " + std::to_string(complete) + " complete levels");
     const auto r = run_mfp("adapt " + path + " -o " + out.string() + " --no-timings --resume", dir);
     ASSERT_EQ(r.code, 0) << r.err;
     expect_same_tree(dir / "full", out);
   }
-  // The kills landed while mfp ran (the run is long enough for the sleeps to fall inside it).
-  EXPECT_GE(interrupted, 3);
 }
 
 }  // namespace
