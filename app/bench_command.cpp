@@ -61,7 +61,7 @@ int run_adaptive_table(const std::vector<std::string>& files, const std::string&
         const std::string label = uniform ? "uniform" : "adaptive";
         RunOutcome run;
         try {
-          run = adapt_run(l, problem, o, uniform ? dir / "uniform" : dir, AdaptFlags{false, false, false, true}, l.c.name + " " + label,
+          run = adapt_run(l, problem, o, uniform ? dir / "uniform" : dir, AdaptFlags{.resume = false, .baseline = false, .progress = false}, l.c.name + " " + label,
                         false);
         } catch (const InputError& e) {
           throw l.c.locate(e);

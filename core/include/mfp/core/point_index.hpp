@@ -11,6 +11,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <numbers>
 #include <vector>
 
 namespace mfp::core {
@@ -38,21 +39,8 @@ class PointIndex {
   // As query_box, but stops as soon as visit returns false; returns false when it stopped.
   template <class Visit>
   bool query_box_until(const Box2& box, Visit&& visit) const {
-    if (nodes_.empty()) return true;
-    int stack[128];
-    int top = 0;
-    stack[top++] = 0;
-    while (top > 0) {
-      const Node& node = nodes_[stack[--top]];
-      if (!node.box.overlaps(box)) continue;
-      if (node.first_child < 0) {
-        for (const Entry& e : node.entries)
-          if (box.contains(e.p) && !visit(e.id, e.p)) return false;
-      } else {
-        for (int k = 0; k < 4; ++k) stack[top++] = node.first_child + k;
-      }
-    }
-    return true;
+    return traverse(
+        box, [](const Box2&) { return true; }, [&](const Vec2& p) { return box.contains(p); }, visit);
   }
 
   // Calls visit(id, position) for every stored point q with (q - c)^T M (q - c) <= r^2, in
@@ -60,30 +48,17 @@ class PointIndex {
   // visit returns false (returns false then).
   template <class Visit>
   bool query_ellipse_until(const Vec2& c, const Metric2& m, double r, Visit&& visit) const {
-    if (nodes_.empty()) return true;
     const double r2 = r * r;
     const Vec2 half = m.ellipse_half_widths(r);
-    const Box2 box = Box2::around(c, half.x(), half.y());
     // The exact cell test pays where the ellipse fills little of its bounding box (stretched
     // and rotated: box / ellipse area = 4 hx hy sqrt(det M) / (pi r^2) > 2); elsewhere the
     // box test is as selective and cheaper.
-    const bool thin = 4.0 * half.x() * half.y() * std::sqrt(m.det()) > 2.0 * 3.14159 * r2;
-    int stack[128];
-    int top = 0;
-    stack[top++] = 0;
-    while (top > 0) {
-      const Node& node = nodes_[stack[--top]];
-      if (!node.box.overlaps(box)) continue;
-      // The slack keeps a point on the ellipse itself despite rounding in the cell's bound.
-      if (thin && min_over_box(m, c, node.box) > r2 * (1.0 + 1e-9)) continue;
-      if (node.first_child < 0) {
-        for (const Entry& e : node.entries)
-          if (m.length_squared(e.p - c) <= r2 && !visit(e.id, e.p)) return false;
-      } else {
-        for (int k = 0; k < 4; ++k) stack[top++] = node.first_child + k;
-      }
-    }
-    return true;
+    const bool thin = 4.0 * half.x() * half.y() * std::sqrt(m.det()) > 2.0 * std::numbers::pi * r2;
+    return traverse(
+        Box2::around(c, half.x(), half.y()),
+        // The slack keeps a point on the ellipse itself despite rounding in the cell's bound.
+        [&](const Box2& cell) { return !thin || min_over_box(m, c, cell) <= r2 * (1.0 + 1e-9); },
+        [&](const Vec2& p) { return m.length_squared(p - c) <= r2; }, visit);
   }
   template <class Visit>
   void query_ellipse(const Vec2& c, const Metric2& m, double r, Visit&& visit) const {
@@ -98,6 +73,27 @@ class PointIndex {
   static double min_over_box(const Metric2& m, const Vec2& c, const Box2& box);
 
  private:
+  // Depth-first over the cells that overlap `box` and pass keep_cell, visiting the points of
+  // their leaves that pass keep_point; stops when visit returns false (and returns false).
+  template <class KeepCell, class KeepPoint, class Visit>
+  bool traverse(const Box2& box, KeepCell&& keep_cell, KeepPoint&& keep_point, Visit&& visit) const {
+    if (nodes_.empty()) return true;
+    int stack[128];
+    int top = 0;
+    stack[top++] = 0;
+    while (top > 0) {
+      const Node& node = nodes_[stack[--top]];
+      if (!node.box.overlaps(box) || !keep_cell(node.box)) continue;
+      if (node.first_child < 0) {
+        for (const Entry& e : node.entries)
+          if (keep_point(e.p) && !visit(e.id, e.p)) return false;
+      } else {
+        for (int k = 0; k < 4; ++k) stack[top++] = node.first_child + k;
+      }
+    }
+    return true;
+  }
+
   struct Entry {
     Vec2 p;
     int id;
