@@ -79,6 +79,7 @@ std::string case_text(FuzzedDataProvider& in) {
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   FuzzedDataProvider in(data, size);
   const std::string text = case_text(in);
+  if (std::getenv("MFP_FUZZ_PRINT") != nullptr) std::fprintf(stderr, "--- case ---\n%s", text.c_str());
   try {
     const mfp::io::Case c = mfp::io::parse_case(text, "fuzz.yaml");
     const mfp::generator::Domain d = mfp::generator::Domain::build(c.geometry);

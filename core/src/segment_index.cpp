@@ -21,8 +21,12 @@ SegmentIndex::SegmentIndex(std::vector<BoundarySegment> segments) : segments_(st
   std::nth_element(lengths.begin(), lengths.begin() + lengths.size() / 2, lengths.end());
   const double median = lengths[lengths.size() / 2];
   const double extent = std::max(bounds_.size().x(), bounds_.size().y());
-  // About one segment per cell, and at most 2048 cells a side.
-  cell_ = std::max({median, extent / 2048.0, 1e-300});
+  // About one segment per cell, at most 2048 cells a side, and at most 64 cells per segment
+  // (plus 4096): a few tiny segments (a hole of radius 1e-6 in a domain of size 1e-3) must
+  // not make the median a cell size that asks for millions of empty cells.
+  const double max_cells = 64.0 * static_cast<double>(segments_.size()) + 4096.0;
+  const double by_count = std::sqrt(bounds_.size().x() * bounds_.size().y() / max_cells);
+  cell_ = std::max({median, extent / 2048.0, by_count, 1e-300});
   bounds_ = bounds_.inflated(0.5 * cell_);
   nx_ = std::max(1, static_cast<int>(std::ceil(bounds_.size().x() / cell_)));
   ny_ = std::max(1, static_cast<int>(std::ceil(bounds_.size().y() / cell_)));
@@ -41,6 +45,12 @@ SegmentIndex::SegmentIndex(std::vector<BoundarySegment> segments) : segments_(st
   std::vector<int> fill(cell_start_.begin(), cell_start_.end() - 1);
   for (int i = 0; i < static_cast<int>(segments_.size()); ++i)
     for_cells(segments_[i], [&](int k) { items_[fill[k]++] = i; });
+  row_start_.assign(static_cast<std::size_t>(ny_) + 1, 0);
+  for (int r = 0; r < ny_; ++r) {
+    for (int c = 0; c < nx_; ++c)
+      if (count[r * nx_ + c + 1] > 0) occupied_.push_back(c);
+    row_start_[r + 1] = static_cast<int>(occupied_.size());
+  }
 }
 
 int SegmentIndex::column(double x) const {
@@ -158,7 +168,8 @@ bool SegmentIndex::contains(const Vec2& p) const {
   const int r = row(p.y());
   const int c_last = column(p.x());
   int crossings = 0;
-  for (int c = 0; c <= c_last; ++c) {
+  for (int n = row_start_[r]; n < row_start_[r + 1] && occupied_[n] <= c_last; ++n) {
+    const int c = occupied_[n];
     const int k = r * nx_ + c;
     for (int j = cell_start_[k]; j < cell_start_[k + 1]; ++j) {
       const BoundarySegment& s = segments_[items_[j]];

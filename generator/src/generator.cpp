@@ -53,7 +53,12 @@ struct Integrator {
     return domain.contains(p) ? std::sqrt(field.at(p).det()) : 0.0;
   }
   // Integral over the box, given its centre value, refined where the centre rule and the
-  // four-quadrant rule disagree by more than tol.
+  // four-quadrant rule disagree by more than tol. A child's tolerance is half its parent's
+  // (not a quarter, its share of the area): along the domain's boundary the density jumps,
+  // so a cell's disagreement shrinks only with its area, and area-share tolerances would
+  // refine every boundary cell to the depth limit (2^14 cells per base cell side, the whole
+  // budget of 400000 evaluations on a small domain with a tiny hole). With halved tolerances
+  // the boundary cells of depth d carry an error ~ 2^-d of the total.
   double cell(const core::Box2& box, double center_value, double tol, int depth) {
     const Vec2 h = 0.25 * box.size();
     const Vec2 c = 0.5 * (box.lo + box.hi);
@@ -70,7 +75,7 @@ struct Integrator {
     double sum = 0.0;
     for (int k = 0; k < 4; ++k) {
       const Vec2 q = c + offsets[k];
-      sum += cell(core::Box2::around(q, h.x(), h.y()), values[k], 0.25 * tol, depth + 1);
+      sum += cell(core::Box2::around(q, h.x(), h.y()), values[k], 0.5 * tol, depth + 1);
     }
     return sum;
   }
@@ -78,10 +83,11 @@ struct Integrator {
 
 }  // namespace
 
-double estimate_ideal_count(const Domain& domain, const core::MetricField& field) {
+double estimate_ideal_count(const Domain& domain, const core::MetricField& field, long* evaluations) {
   const core::Box2 b = domain.bounds();
   constexpr int kBase = 32;
-  Integrator integ{domain, field, 400'000};
+  constexpr long kBudget = 400'000;
+  Integrator integ{domain, field, kBudget};
   const Vec2 step = b.size() / kBase;
   std::vector<double> centers(kBase * kBase);
   double coarse = 0.0;
@@ -98,6 +104,7 @@ double estimate_ideal_count(const Domain& domain, const core::MetricField& field
       const Vec2 c(b.lo.x() + (i + 0.5) * step.x(), b.lo.y() + (j + 0.5) * step.y());
       total += integ.cell(core::Box2::around(c, 0.5 * step.x(), 0.5 * step.y()), centers[j * kBase + i], tol, 0);
     }
+  if (evaluations != nullptr) *evaluations = kBudget - integ.budget;
   return total;
 }
 

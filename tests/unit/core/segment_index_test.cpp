@@ -30,6 +30,18 @@ std::vector<BoundarySegment> star_with_hole(std::mt19937& rng) {
   return segs;
 }
 
+// The even-odd rule over every segment.
+bool brute_contains(const std::vector<BoundarySegment>& segs, const Vec2& p) {
+  int crossings = 0;
+  for (const auto& s : segs) {
+    if ((s.p0.y() > p.y()) != (s.p1.y() > p.y())) {
+      const double x = s.p0.x() + (p.y() - s.p0.y()) * (s.p1.x() - s.p0.x()) / (s.p1.y() - s.p0.y());
+      if (x < p.x()) ++crossings;
+    }
+  }
+  return crossings % 2 == 1;
+}
+
 TEST(SegmentIndex, CrossingsMatchBruteForce) {
   std::mt19937 rng(5);
   const auto segs = star_with_hole(rng);
@@ -105,17 +117,45 @@ TEST(SegmentIndex, ContainsMatchesBruteForceEvenOdd) {
   std::uniform_real_distribution<double> u(-1.2, 1.2);
   for (int k = 0; k < 20000; ++k) {
     const Vec2 p(u(rng), u(rng));
-    int crossings = 0;
-    for (const auto& s : segs) {
-      if ((s.p0.y() > p.y()) != (s.p1.y() > p.y())) {
-        const double x = s.p0.x() + (p.y() - s.p0.y()) * (s.p1.x() - s.p0.x()) / (s.p1.y() - s.p0.y());
-        if (x < p.x()) ++crossings;
-      }
-    }
-    ASSERT_EQ(index.contains(p), crossings % 2 == 1) << p.transpose();
+    ASSERT_EQ(index.contains(p), brute_contains(segs, p)) << p.transpose();
   }
   // Points on a segment are not inside.
   EXPECT_FALSE(index.contains(segs[3].p0));
+}
+
+// A domain of size 1e-3 with a hole of radius 1e-6 (the generator fuzz target's finding):
+// the tiny segments must not set the cell size (the grid had 2048 x 2048 cells, and every
+// inside test walked a row of 2048), and the answers still match brute force.
+TEST(SegmentIndex, TinyHoleInALargerDomainKeepsTheGridSmallAndTheAnswersExact) {
+  std::vector<BoundarySegment> segs;
+  const std::vector<Vec2> outer = {{0.0, 0.0}, {1e-3, 0.0}, {1.1e-3, 0.6e-3}, {0.2e-3, 1e-3}};
+  for (int k = 0; k < 4; ++k) segs.push_back({k, (k + 1) % 4, outer[k], outer[(k + 1) % 4]});
+  const Vec2 c(0.5e-3, 0.5e-3);
+  constexpr int n = 64;
+  for (int k = 0; k < n; ++k) {
+    const double t0 = -2 * std::numbers::pi * k / n, t1 = -2 * std::numbers::pi * (k + 1) / n;
+    segs.push_back({4 + k, 4 + (k + 1) % n, c + 1e-6 * Vec2(std::cos(t0), std::sin(t0)),
+                    c + 1e-6 * Vec2(std::cos(t1), std::sin(t1))});
+  }
+  const SegmentIndex index(segs);
+  // About 64 per segment plus 4096 (the margin of half a cell each side adds a row and a column).
+  EXPECT_LE(index.cell_count(), 1.25 * (64.0 * static_cast<double>(segs.size()) + 4096.0));
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-0.1e-3, 1.2e-3), near(-3e-6, 3e-6);
+  for (int k = 0; k < 20000; ++k) {
+    const Vec2 p = k % 2 == 0 ? Vec2(u(rng), u(rng)) : Vec2(c + Vec2(near(rng), near(rng)));
+    ASSERT_EQ(index.contains(p), brute_contains(segs, p)) << p.transpose();
+    const Vec2 q = c + Vec2(near(rng), near(rng));
+    bool want = false;
+    for (const auto& s : segs) want = want || segments_intersect(p, q, s.p0, s.p1);
+    ASSERT_EQ(index.crosses(p, q), want) << k;
+    const Metric2 m = Metric2::from_spacing(2e-6, 1e-6, 0.4);
+    double best = INFINITY;
+    for (const auto& s : segs) best = std::min(best, m.distance_to_segment(p, s.p0, s.p1));
+    const double got = index.metric_distance(p, m, 4.0);
+    if (best <= 4.0) ASSERT_DOUBLE_EQ(got, best) << k;
+    else ASSERT_TRUE(std::isinf(got)) << k;
+  }
 }
 
 }  // namespace

@@ -1,6 +1,9 @@
 // Domain validation and orientation.
 #include "mfp/generator/geometry/geometry.hpp"
 
+#include "mfp/core/metric_field.hpp"
+#include "mfp/generator/generator.hpp"
+
 #include <gtest/gtest.h>
 
 #include <numbers>
@@ -95,6 +98,41 @@ TEST(Domain, RejectsCrackOutsideTheDomain) {
   g.curves.push_back(crack);
   g.cracks.push_back({1, false, {}});
   EXPECT_THROW(Domain::build(g), core::InputError);
+}
+
+// The ideal point count (integral of sqrt(det M)) against closed forms.
+struct GradedInX final : core::MetricField {
+  core::Metric2 at(const Vec2& p) const override {
+    const double h = 0.01 * (1.0 + 4.0 * p.x());
+    return core::Metric2::from_spacing(h, h, 0.0);
+  }
+};
+
+TEST(IdealCount, MatchesClosedFormsWithAHoleAndAGradedMetric) {
+  const Domain holed = Domain::build(square_with({circle("hole", {0.5, 0.5}, 0.2)}));
+  const core::UniformMetricField uniform(core::Metric2::from_spacing(0.02, 0.02, 0.0));
+  // (1 - pi 0.2^2) / 0.02^2; the hole is the sampled polygon, within 0.1% of the circle.
+  EXPECT_NEAR(estimate_ideal_count(holed, uniform), (1.0 - std::numbers::pi * 0.04) / 4e-4, 0.005 * 2185.8);
+  // h = 0.01 (1 + 4x) on the unit square: 1e4 * int_0^1 (1 + 4x)^-2 dx = 2000.
+  const Domain square = Domain::build(square_with({}));
+  EXPECT_NEAR(estimate_ideal_count(square, GradedInX()), 2000.0, 0.005 * 2000.0);
+}
+
+// The generator fuzz target's finding: a domain of size 1e-3 with a hole of radius 1e-6
+// spent the whole budget of 400000 evaluations refining every boundary cell to the depth
+// limit (60 s under ASan). It now needs a few thousand and still hits the closed form.
+TEST(IdealCount, ATinyHoleDoesNotExhaustTheBudget) {
+  Geometry g;
+  g.curves.push_back(polyline("outer", {{0, 0}, {1e-3, 0}, {1.1e-3, 0.6e-3}, {0.2e-3, 1e-3}}, true));
+  g.loops.push_back({{0, false, {}}});
+  g.curves.push_back(circle("hole", {0.5e-3, 0.5e-3}, 1e-6));
+  g.loops.push_back({{1, false, {}}});
+  const Domain d = Domain::build(g);
+  const core::UniformMetricField uniform(core::Metric2::from_spacing(3e-5, 3e-5, 0.0));
+  long evaluations = 0;
+  const double ideal = estimate_ideal_count(d, uniform, &evaluations);
+  EXPECT_LT(evaluations, 100'000);
+  EXPECT_NEAR(ideal, d.area() / 9e-10, 0.005 * d.area() / 9e-10);
 }
 
 }  // namespace

@@ -49,6 +49,9 @@ class SegmentIndex {
   // points on a segment are not inside.
   bool contains(const Vec2& p) const;
 
+  // Cells of the grid (about one segment per cell, at most about 64 per segment plus 4096).
+  std::size_t cell_count() const { return static_cast<std::size_t>(nx_) * static_cast<std::size_t>(ny_); }
+
  private:
   // Calls visit(segment) for the segments of the cells in columns [c0, c1] of row r; false
   // from visit stops and returns false.
@@ -70,6 +73,10 @@ class SegmentIndex {
   int ny_ = 0;
   std::vector<int> cell_start_;  // CSR: segments of cell k are items_[cell_start_[k] .. cell_start_[k+1])
   std::vector<int> items_;
+  // The non-empty cells of each row, by column: row r's are occupied_[row_start_[r] ..
+  // row_start_[r+1]). contains() walks these, not every cell left of the point.
+  std::vector<int> row_start_;
+  std::vector<int> occupied_;
 };
 
 }  // namespace mfp::core

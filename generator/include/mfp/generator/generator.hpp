@@ -73,8 +73,9 @@ struct GeneratedCloud {
   GeneratorSummary summary;
 };
 
-// Integral of sqrt(det M) over the domain (adaptive quadrature on a quadtree of cells).
-double estimate_ideal_count(const Domain& domain, const core::MetricField& field);
+// Integral of sqrt(det M) over the domain (adaptive quadrature on a quadtree of cells, at
+// most about 400000 evaluations of the metric; `evaluations`, when given, receives the count).
+double estimate_ideal_count(const Domain& domain, const core::MetricField& field, long* evaluations = nullptr);
 
 // Runs the generator. Throws core::InputError when the metric asks for more than
 // options.max_points points or is invalid somewhere it is evaluated.
