@@ -19,6 +19,10 @@ std::string AdaptOptions::validate() const {
   else if (max_points < 1) out << "max_points must be >= 1";
   else if (!(lp > 0.0)) out << "lp = " << lp << " must be > 0";
   else if (metric_order != 2 && metric_order != 3) out << "metric_order = " << metric_order << " must be 2 or 3";
+  else if (estimate_basis == solver::Basis::Quadratic) out << "estimate_basis must be cubic or quartic (the solve's own basis is quadratic)";
+  else if (const int m = estimate_basis == solver::Basis::Cubic ? 10 : 15; estimate_stencil < m + 2 || estimate_stencil > 60)
+    out << "estimate_stencil = " << estimate_stencil << " must be in [" << m + 2 << ", 60] for the " << (m == 10 ? "cubic" : "quartic")
+        << " estimate";
   else if (!(h_min >= 0.0)) out << "h_min = " << h_min << " must be >= 0";
   else if (!(h_max >= 0.0)) out << "h_max = " << h_max << " must be >= 0";
   else if (h_min > 0.0 && h_max > 0.0 && h_min > h_max) out << "h_min = " << h_min << " must not exceed h_max = " << h_max;
@@ -70,12 +74,12 @@ AdaptResult run_adaptive(const AdaptInputs& in, const std::function<void(const L
   const double h_max = o.h_max > 0.0 ? o.h_max : 0.1 * size;
   AdaptResult result;
   result.levels = in.first_level;
-  solver::SolverOptions cubic = in.solver;
+  solver::SolverOptions higher = in.solver;
   // The defect's operator is applied, never inverted: wide weights on large stencils make it
   // the most accurate (docs/adapt.md, "The error estimate").
-  cubic.basis = solver::Basis::Cubic;
-  cubic.stencil_size = std::max(cubic.stencil_size, 30);
-  cubic.weight_width = 0.3;
+  higher.basis = o.estimate_basis;
+  higher.stencil_size = std::max(higher.stencil_size, o.estimate_stencil);
+  higher.weight_width = 0.3;
   const bool exact_known = static_cast<bool>(in.problem.exact);
   auto phase = [&](int level, const char* name) {
     if (in.on_phase) in.on_phase(level, name);
@@ -120,7 +124,7 @@ AdaptResult run_adaptive(const AdaptInputs& in, const std::function<void(const L
 
     phase(level, "solve");
     clock.restart();
-    solver::EstimatedSolution es = solver::solve_and_estimate(r.cloud, in.problem, in.solver, cubic);
+    solver::EstimatedSolution es = solver::solve_and_estimate(r.cloud, in.problem, in.solver, higher);
     if (!es.solution.summary.converged) {
       result.stop_reason = "level " + std::to_string(level) + " failed: " + es.solution.summary.message;
       result.failed = true;

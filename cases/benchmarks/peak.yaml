@@ -28,5 +28,10 @@ adapt:
   # more accuracy than they save points (docs/adapt.md, "Choosing the metric's order").
   metric_order: 3
   anisotropic: false
+  # The estimate's operator: quartic on 50-node stencils. The default cubic one is biased
+  # high at the peak's top (effectivity up to 5); the quartic one is within 1.2 to 1.6
+  # (docs/adapt.md, "The error estimate").
+  estimate_basis: quartic
+  estimate_stencil: 50
 output:
   dir: out/peak

@@ -345,7 +345,7 @@ class CaseReader {
       for (const char* name : names) all += std::string(all.empty() ? "" : ", ") + name;
       yaml_.fail(g[k], key, "unknown " + std::string(k) + " '" + v + "'; one of " + all);
     };
-    if (g["basis"]) o.basis = choice("basis", {"quadratic", "cubic"}) == 0 ? solver::Basis::Quadratic : solver::Basis::Cubic;
+    if (g["basis"]) o.basis = static_cast<solver::Basis>(choice("basis", {"quadratic", "cubic", "quartic"}));
     if (g["linear_solver"])
       o.linear_solver = static_cast<solver::LinearSolverKind>(choice("linear_solver", {"auto", "direct", "iterative"}));
     if (g["stabilization"])
@@ -368,7 +368,7 @@ class CaseReader {
   }
 
   void read_adapt(const YAML::Node& g) {
-    yaml_.expect_map(g, "adapt", {"levels", "target_error", "max_points", "estimator", "norm", "lp", "metric_order", "h_min", "h_max",
+    yaml_.expect_map(g, "adapt", {"levels", "target_error", "max_points", "estimator", "norm", "lp", "metric_order", "estimate_basis", "estimate_stencil", "h_min", "h_max",
                                   "max_anisotropy", "gradation", "mode", "anisotropic", "growth", "coupling", "time_limit",
                                   "baseline"});
     note(g, "adapt");
@@ -394,6 +394,9 @@ class CaseReader {
     };
     if (g["levels"]) o.levels = yaml_.small_integer(g["levels"], "adapt.levels");
     if (g["metric_order"]) o.metric_order = yaml_.small_integer(g["metric_order"], "adapt.metric_order");
+    if (g["estimate_basis"])
+      o.estimate_basis = pick("estimate_basis", {"cubic", "quartic"}) == 0 ? solver::Basis::Cubic : solver::Basis::Quartic;
+    if (g["estimate_stencil"]) o.estimate_stencil = yaml_.small_integer(g["estimate_stencil"], "adapt.estimate_stencil");
     if (g["max_points"]) {
       const long long v = yaml_.integer(g["max_points"], "adapt.max_points");
       if (v < 1) yaml_.fail(g["max_points"], "adapt.max_points", "max_points must be >= 1");

@@ -1,5 +1,6 @@
-// The adaptive benchmarks' acceptance figures (issue 5) that the loop reaches; see
-// docs/adapt.md "Where it stands" for those it does not reach yet.
+// The adaptive benchmarks' acceptance figures (issue 5): the lshape rate, the peak's
+// quarter of the uniform points, the boundary layer's anisotropic gain, and the estimate's
+// effectivity within [0.3, 3] on the last four levels of every benchmark.
 #include "cli_support.hpp"
 
 #include <gtest/gtest.h>
@@ -18,13 +19,37 @@ using test::run_mfp;
 using test::slurp;
 
 struct Level {
-  double points, err_max;
+  double points, err_max, effectivity;
 };
 
+// convergence.csv: level,points,err_max,err_rms,est_max,effectivity,...
 std::vector<Level> table(const fs::path& dir) {
   std::vector<Level> out;
-  for (const auto& row : csv_rows(dir / "convergence.csv")) out.push_back({std::stod(row[1]), std::stod(row[2])});
+  for (const auto& row : csv_rows(dir / "convergence.csv"))
+    out.push_back({std::stod(row[1]), std::stod(row[2]), std::stod(row[5])});
   return out;
+}
+
+// The observed rate over the last `n` levels: minus the least-squares slope of log err_max
+// against log points (as `mfp adapt` and `mfp bench` print it).
+double rate(const std::vector<Level>& run, std::size_t n) {
+  const std::size_t first = run.size() - n;
+  double sx = 0, sy = 0, sxx = 0, sxy = 0;
+  for (std::size_t k = first; k < run.size(); ++k) {
+    const double x = std::log(run[k].points), y = std::log(run[k].err_max);
+    sx += x, sy += y, sxx += x * x, sxy += x * y;
+  }
+  const double m = static_cast<double>(n);
+  return -(m * sxy - sx * sy) / (m * sxx - sx * sx);
+}
+
+// The estimate's effectivity (est_max / err_max) on the last four levels is within [0.3, 3].
+void expect_effectivity_in_range(const std::vector<Level>& run, const std::string& what) {
+  ASSERT_GE(run.size(), 4u) << what;
+  for (std::size_t k = run.size() - 4; k < run.size(); ++k) {
+    EXPECT_GE(run[k].effectivity, 0.3) << what << ", level " << k;
+    EXPECT_LE(run[k].effectivity, 3.0) << what << ", level " << k;
+  }
 }
 
 // Points the run needs for the error e: log-log interpolation between the levels that
@@ -62,6 +87,7 @@ TEST(Benchmarks, BoundaryLayerAnisotropicNeedsHalfThePointsOfIsotropic) {
   ASSERT_EQ(a.size(), 5u);
   ASSERT_EQ(i.size(), 6u);
   const double target = i.back().err_max;
+  expect_effectivity_in_range(a, "boundary-layer-001 anisotropic");
   const double ratio = i.back().points / points_for(a, target);
   RecordProperty("iso_points", static_cast<int>(i.back().points));
   RecordProperty("points_ratio", std::to_string(ratio));
@@ -99,7 +125,47 @@ TEST(Benchmarks, PeakReachesOneThousandthWithAQuarterOfTheUniformPoints) {
   EXPECT_LE(needed, u.back().points / 4.0) << "adaptive: " << needed << " points for 1e-3; uniform: more than " << u.back().points;
   // The adaptive error falls level after level from level 2 on.
   for (std::size_t k = 3; k < a.size(); ++k) EXPECT_LT(a[k].err_max, a[k - 1].err_max) << "level " << k;
+  expect_effectivity_in_range(a, "peak");
 }
+
+// lshape: the adaptive max error falls at least as N^-0.8 over the last four levels, the
+// uniform baseline about as N^-1/3, and the report shows both runs.
+TEST(Benchmarks, LshapeAdaptiveErrorFallsAtLeastAsPointsToTheMinus08) {
+  const auto dir = test::temp_dir("bench-lshape");
+  const std::string c = test::source_path("cases/benchmarks/lshape.yaml");
+  ASSERT_EQ(run_mfp("adapt " + c + " -o " + (dir / "run").string() + " --baseline --no-progress", dir).code, 0);
+  const auto a = table(dir / "run"), u = table(dir / "run" / "uniform");
+  ASSERT_EQ(a.size(), 8u);
+  const double adaptive_rate = rate(a, 4), uniform_rate = rate(u, u.size() - 1);
+  RecordProperty("adaptive_rate", std::to_string(adaptive_rate));
+  RecordProperty("uniform_rate", std::to_string(uniform_rate));
+  EXPECT_GE(adaptive_rate, 0.8);
+  EXPECT_GT(uniform_rate, 0.25);
+  EXPECT_LT(uniform_rate, 0.45);
+  expect_effectivity_in_range(a, "lshape");
+  const std::string report = slurp(dir / "run" / "report.html");
+  // The error plot's legend names both runs with their rates; the uniform levels' clouds are shown.
+  EXPECT_NE(report.find("adaptive (rate "), std::string::npos);
+  EXPECT_NE(report.find("uniform (rate "), std::string::npos);
+  EXPECT_NE(report.find("uniform/level-00/cloud.svg"), std::string::npos);
+}
+
+// The two benchmarks not run above, adaptively to their case files' last level.
+class BenchmarkEffectivity : public testing::TestWithParam<const char*> {};
+
+TEST_P(BenchmarkEffectivity, StaysWithinPoint3To3OnTheLastFourLevels) {
+  const auto dir = test::temp_dir(std::string("bench-eff-") + GetParam());
+  const std::string c = test::source_path(std::string("cases/benchmarks/") + GetParam() + ".yaml");
+  ASSERT_EQ(run_mfp("adapt " + c + " -o " + (dir / "run").string() + " --no-progress", dir).code, 0);
+  expect_effectivity_in_range(table(dir / "run"), GetParam());
+}
+
+INSTANTIATE_TEST_SUITE_P(Smooth, BenchmarkEffectivity, testing::Values("analytic", "boundary-layer"),
+                         [](const testing::TestParamInfo<const char*>& i) {
+                           std::string s = i.param;
+                           std::replace(s.begin(), s.end(), '-', '_');
+                           return s;
+                         });
 
 }  // namespace
 }  // namespace mfp

@@ -296,7 +296,10 @@ INSTANTIATE_TEST_SUITE_P(
                 "problem.boundary[0].type", "unknown condition"},
         BadCase{"stencil-too-small", solve_case(kGoodProblem, "solver: {stencil_size: 5}\n"), 15, "solver.stencil_size",
                 "must be in"},
-        BadCase{"unknown-basis", solve_case(kGoodProblem, "solver: {basis: quartic}\n"), 15, "solver.basis", "unknown basis"}),
+        BadCase{"unknown-basis", solve_case(kGoodProblem, "solver: {basis: quintic}\n"), 15, "solver.basis",
+                "unknown basis 'quintic'; one of quadratic, cubic, quartic"},
+        BadCase{"quartic-basis-on-a-small-stencil", solve_case(kGoodProblem, "solver: {basis: quartic}\n"), 15, "solver.stencil_size",
+                "must be in [17, 60] for this basis"}),
     bad_case_name);
 
 class CliAdaptBadInput : public ::testing::TestWithParam<BadCase> {};
@@ -318,6 +321,13 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"levels-beyond-int", solve_case(kGoodProblem, "adapt: {levels: 1e12}\n"), 15, "adapt.levels", "at most 1e9"},
         BadCase{"metric-order-four", solve_case(kGoodProblem, "adapt: {metric_order: 4}\n"), 15, "adapt.metric_order",
                 "must be 2 or 3"},
+        BadCase{"estimate-basis-quadratic", solve_case(kGoodProblem, "adapt: {estimate_basis: quadratic}\n"), 15,
+                "adapt.estimate_basis", "unknown estimate_basis 'quadratic'; one of cubic, quartic"},
+        BadCase{"estimate-stencil-too-small-for-quartic",
+                solve_case(kGoodProblem, "adapt: {estimate_basis: quartic, estimate_stencil: 16}\n"), 15, "adapt.estimate_stencil",
+                "must be in [17, 60] for the quartic estimate"},
+        BadCase{"estimate-stencil-too-large", solve_case(kGoodProblem, "adapt: {estimate_stencil: 61}\n"), 15,
+                "adapt.estimate_stencil", "must be in [12, 60] for the cubic estimate"},
         BadCase{"gradation-below-one", solve_case(kGoodProblem, "adapt: {gradation: 0.9}\n"), 15, "adapt.gradation", "must be >= 1"},
         BadCase{"anisotropy-below-one", solve_case(kGoodProblem, "adapt: {max_anisotropy: 0.5}\n"), 15, "adapt.max_anisotropy",
                 "must be >= 1"},

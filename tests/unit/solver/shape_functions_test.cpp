@@ -13,22 +13,28 @@ using core::Metric2;
 using core::Vec2;
 
 struct Poly {
-  // u = sum c_k x^a y^b over the monomials up to degree 3.
-  double c[10];
+  // u = sum c_k x^a y^b over the monomials up to degree 4 (the wls_fit order).
+  double c[15];
   double operator()(const Vec2& p) const {
     const double x = p.x(), y = p.y();
     return c[0] + c[1] * x + c[2] * y + c[3] * x * x + c[4] * x * y + c[5] * y * y + c[6] * x * x * x +
-           c[7] * x * x * y + c[8] * x * y * y + c[9] * y * y * y;
+           c[7] * x * x * y + c[8] * x * y * y + c[9] * y * y * y + c[10] * x * x * x * x + c[11] * x * x * x * y +
+           c[12] * x * x * y * y + c[13] * x * y * y * y + c[14] * y * y * y * y;
   }
   double d(int which, const Vec2& p) const {
     const double x = p.x(), y = p.y();
     switch (which) {
       case kValue: return (*this)(p);
-      case kDx: return c[1] + 2 * c[3] * x + c[4] * y + 3 * c[6] * x * x + 2 * c[7] * x * y + c[8] * y * y;
-      case kDy: return c[2] + c[4] * x + 2 * c[5] * y + c[7] * x * x + 2 * c[8] * x * y + 3 * c[9] * y * y;
-      case kDxx: return 2 * c[3] + 6 * c[6] * x + 2 * c[7] * y;
-      case kDxy: return c[4] + 2 * c[7] * x + 2 * c[8] * y;
-      case kDyy: return 2 * c[5] + 2 * c[8] * x + 6 * c[9] * y;
+      case kDx:
+        return c[1] + 2 * c[3] * x + c[4] * y + 3 * c[6] * x * x + 2 * c[7] * x * y + c[8] * y * y + 4 * c[10] * x * x * x +
+               3 * c[11] * x * x * y + 2 * c[12] * x * y * y + c[13] * y * y * y;
+      case kDy:
+        return c[2] + c[4] * x + 2 * c[5] * y + c[7] * x * x + 2 * c[8] * x * y + 3 * c[9] * y * y + c[11] * x * x * x +
+               2 * c[12] * x * x * y + 3 * c[13] * x * y * y + 4 * c[14] * y * y * y;
+      case kDxx: return 2 * c[3] + 6 * c[6] * x + 2 * c[7] * y + 12 * c[10] * x * x + 6 * c[11] * x * y + 2 * c[12] * y * y;
+      case kDxy:
+        return c[4] + 2 * c[7] * x + 2 * c[8] * y + 3 * c[11] * x * x + 4 * c[12] * x * y + 3 * c[13] * y * y;
+      case kDyy: return 2 * c[5] + 2 * c[8] * x + 6 * c[9] * y + 2 * c[12] * x * x + 6 * c[13] * x * y + 12 * c[14] * y * y;
     }
     return 0;
   }
@@ -53,7 +59,7 @@ void check(int degree, int basis, double h1, double h2, int n, int seed) {
     const ShapeWeights w = wls_weights(pts, Metric2::from_spacing(h1, h2, angle), basis);
     ASSERT_TRUE(w.full_rank);
     Poly p{};
-    for (int k = 0; k < (degree == 2 ? 6 : 10); ++k) p.c[k] = u(rng);
+    for (int k = 0; k < (degree + 1) * (degree + 2) / 2; ++k) p.c[k] = u(rng);
     for (int d = 0; d < kDerivatives; ++d) {
       double approx = 0.0;
       for (int j = 0; j < n; ++j) approx += w.weights(d, j) * p(pts[j]);
@@ -71,6 +77,9 @@ TEST(ShapeFunctions, QuadraticBasisReproducesQuadraticsOnGradedClouds) { check(2
 TEST(ShapeFunctions, QuadraticBasisReproducesQuadraticsOnStretchedClouds) { check(2, 6, 0.04, 0.002, 12, 3); }
 TEST(ShapeFunctions, CubicBasisReproducesCubics) { check(3, 10, 0.05, 0.05, 20, 4); }
 TEST(ShapeFunctions, CubicBasisReproducesCubicsOnStretchedClouds) { check(3, 10, 0.05, 0.0025, 20, 5); }
+// The quartic basis of the estimate's operator (adapt.estimate_basis: quartic).
+TEST(ShapeFunctions, QuarticBasisReproducesQuartics) { check(4, 15, 0.05, 0.05, 30, 6); }
+TEST(ShapeFunctions, QuarticBasisReproducesQuarticsOnStretchedClouds) { check(4, 15, 0.05, 0.0025, 50, 7); }
 
 TEST(ShapeFunctions, CollinearStencilIsRankDeficient) {
   std::vector<Vec2> pts;

@@ -27,6 +27,10 @@ struct AdaptOptions {
   Norm norm = Norm::Max;          // the norm of the stopping test and of the report's headline error
   double lp = 4.0;                // p of the Lp-optimal normalisation (> 0, or infinity)
   int metric_order = 2;           // derivatives that drive the metric: 2 (Hessian) or 3 (third derivatives)
+  // The operator of the defect-correction estimate: its basis (cubic or quartic) and stencil
+  // size (docs/adapt.md, "The error estimate").
+  solver::Basis estimate_basis = solver::Basis::Cubic;
+  int estimate_stencil = 30;      // in [basis size + 2, 60]
   double h_min = 0.0;             // smallest spacing (0: 1e-5 x model size)
   double h_max = 0.0;             // largest spacing (0: 0.1 x model size)
   double max_anisotropy = 100.0;  // largest h1 / h2 (>= 1)

@@ -43,7 +43,7 @@ struct Problem {
   core::SourceRef diffusion_where;  // for "k <= 0 at a node"
 };
 
-enum class Basis { Quadratic, Cubic };
+enum class Basis { Quadratic, Cubic, Quartic };
 enum class LinearSolverKind { Auto, Direct, Iterative };
 enum class Stabilization { Fic, None };
 
@@ -70,7 +70,7 @@ struct SolverOptions {
   double ilut_drop = 1e-4;
   int ilut_fill = 10;
 
-  int basis_size() const { return basis == Basis::Quadratic ? 6 : 10; }
+  int basis_size() const { return basis == Basis::Quadratic ? 6 : basis == Basis::Cubic ? 10 : 15; }
   std::string validate() const;
 };
 
