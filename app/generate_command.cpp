@@ -88,7 +88,7 @@ int run_solve(const std::string& path, const std::string& out_dir) {
   try {
     const mfp::solver::Problem problem = mfp::io::make_problem(l.c, l.domain.size());
     spdlog::info("solver: stencil_size {}, basis {}, linear_solver {}", l.c.solver.stencil_size,
-                 l.c.solver.basis_size() == 6 ? "quadratic" : l.c.solver.basis_size() == 10 ? "cubic" : "quartic", static_cast<int>(l.c.solver.linear_solver));
+                 mfp::solver::basis_name(l.c.solver.basis), static_cast<int>(l.c.solver.linear_solver));
     sol = mfp::solver::solve(result.cloud, problem, l.c.solver);
   } catch (const InputError& e) {
     throw l.c.locate(e);

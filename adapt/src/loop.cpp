@@ -20,9 +20,9 @@ std::string AdaptOptions::validate() const {
   else if (!(lp > 0.0)) out << "lp = " << lp << " must be > 0";
   else if (metric_order != 2 && metric_order != 3) out << "metric_order = " << metric_order << " must be 2 or 3";
   else if (estimate_basis == solver::Basis::Quadratic) out << "estimate_basis must be cubic or quartic (the solve's own basis is quadratic)";
-  else if (const int m = estimate_basis == solver::Basis::Cubic ? 10 : 15; estimate_stencil < m + 2 || estimate_stencil > 60)
-    out << "estimate_stencil = " << estimate_stencil << " must be in [" << m + 2 << ", 60] for the " << (m == 10 ? "cubic" : "quartic")
-        << " estimate";
+  else if (const int m = solver::basis_size(estimate_basis); estimate_stencil < m + 2 || estimate_stencil > 60)
+    out << "estimate_stencil = " << estimate_stencil << " must be in [" << m + 2 << ", 60] for the "
+        << solver::basis_name(estimate_basis) << " estimate";
   else if (!(h_min >= 0.0)) out << "h_min = " << h_min << " must be >= 0";
   else if (!(h_max >= 0.0)) out << "h_max = " << h_max << " must be >= 0";
   else if (h_min > 0.0 && h_max > 0.0 && h_min > h_max) out << "h_min = " << h_min << " must not exceed h_max = " << h_max;

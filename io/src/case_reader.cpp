@@ -368,9 +368,9 @@ class CaseReader {
   }
 
   void read_adapt(const YAML::Node& g) {
-    yaml_.expect_map(g, "adapt", {"levels", "target_error", "max_points", "estimator", "norm", "lp", "metric_order", "estimate_basis", "estimate_stencil", "h_min", "h_max",
-                                  "max_anisotropy", "gradation", "mode", "anisotropic", "growth", "coupling", "time_limit",
-                                  "baseline"});
+    yaml_.expect_map(g, "adapt", {"levels", "target_error", "max_points", "estimator", "norm", "lp", "metric_order",
+                                  "estimate_basis", "estimate_stencil", "h_min", "h_max", "max_anisotropy", "gradation", "mode",
+                                  "anisotropic", "growth", "coupling", "time_limit", "baseline"});
     note(g, "adapt");
     case_.has_adapt = true;
     adapt::AdaptOptions& o = case_.adapt;

@@ -252,7 +252,7 @@ bool assemble(const core::PointCloud& cloud, const Problem& problem, const Solve
         // bound of the Taylor remainder, sum_j |w_j| |xi_j|^p (the first term the basis does
         // not reproduce: p = 3 quadratic, 4 cubic, 5 quartic).
         const Eigen::Matrix2d L = metric.sqrt().matrix();
-        const double remainder_power = m == 6 ? 3.0 : m == 10 ? 4.0 : 5.0;
+        const double remainder_power = basis_degree(options.basis) + 1.0;
         double best_bound = INFINITY;
         bool positive = false;
         const std::vector<double> widths =

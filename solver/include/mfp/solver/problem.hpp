@@ -44,6 +44,10 @@ struct Problem {
 };
 
 enum class Basis { Quadratic, Cubic, Quartic };
+// The basis's polynomial degree (2, 3, 4), its number of monomials (6, 10, 15) and its name.
+constexpr int basis_degree(Basis b) { return b == Basis::Quadratic ? 2 : b == Basis::Cubic ? 3 : 4; }
+constexpr int basis_size(Basis b) { return (basis_degree(b) + 1) * (basis_degree(b) + 2) / 2; }
+constexpr const char* basis_name(Basis b) { return b == Basis::Quadratic ? "quadratic" : b == Basis::Cubic ? "cubic" : "quartic"; }
 enum class LinearSolverKind { Auto, Direct, Iterative };
 enum class Stabilization { Fic, None };
 
@@ -70,7 +74,7 @@ struct SolverOptions {
   double ilut_drop = 1e-4;
   int ilut_fill = 10;
 
-  int basis_size() const { return basis == Basis::Quadratic ? 6 : basis == Basis::Cubic ? 10 : 15; }
+  int basis_size() const { return solver::basis_size(basis); }
   std::string validate() const;
 };
 
