@@ -30,6 +30,15 @@ std::vector<Level> table(const fs::path& dir) {
   return out;
 }
 
+// Runs `mfp adapt case_file -o out` (with `flags`) in dir and returns its convergence table
+// (empty, with a failure recorded, when the run fails).
+std::vector<Level> adapt_table(const std::string& case_file, const fs::path& out, const fs::path& dir,
+                               const std::string& flags = "") {
+  const int code = run_mfp("adapt " + case_file + " -o " + out.string() + " --no-progress" + flags, dir).code;
+  EXPECT_EQ(code, 0) << case_file;
+  return code == 0 ? table(out) : std::vector<Level>{};
+}
+
 // The observed rate over the last `n` levels: minus the least-squares slope of log err_max
 // against log points (as `mfp adapt` and `mfp bench` print it).
 double rate(const std::vector<Level>& run, std::size_t n) {
@@ -81,9 +90,7 @@ TEST(Benchmarks, BoundaryLayerAnisotropicNeedsHalfThePointsOfIsotropic) {
   const std::string aniso = test::write_file(dir / "aniso.yaml", text);
   text.replace(text.find("levels: 5"), 9, "levels: 6\n  anisotropic: false");
   const std::string iso = test::write_file(dir / "iso.yaml", text);
-  ASSERT_EQ(run_mfp("adapt " + aniso + " -o " + (dir / "aniso").string() + " --no-progress", dir).code, 0);
-  ASSERT_EQ(run_mfp("adapt " + iso + " -o " + (dir / "iso").string() + " --no-progress", dir).code, 0);
-  const auto a = table(dir / "aniso"), i = table(dir / "iso");
+  const auto a = adapt_table(aniso, dir / "aniso", dir), i = adapt_table(iso, dir / "iso", dir);
   ASSERT_EQ(a.size(), 5u);
   ASSERT_EQ(i.size(), 6u);
   const double target = i.back().err_max;
@@ -115,9 +122,7 @@ TEST(Benchmarks, PeakReachesOneThousandthWithAQuarterOfTheUniformPoints) {
   const std::string adaptive = test::write_file(dir / "adaptive.yaml", text);
   text.replace(text.find("max_points: 60000"), 17, "max_points: 150000\n  mode: uniform");
   const std::string uniform = test::write_file(dir / "uniform.yaml", text);
-  ASSERT_EQ(run_mfp("adapt " + adaptive + " -o " + (dir / "adaptive").string() + " --no-progress", dir).code, 0);
-  ASSERT_EQ(run_mfp("adapt " + uniform + " -o " + (dir / "uniform").string() + " --no-progress", dir).code, 0);
-  const auto a = table(dir / "adaptive"), u = table(dir / "uniform");
+  const auto a = adapt_table(adaptive, dir / "adaptive", dir), u = adapt_table(uniform, dir / "uniform", dir);
   ASSERT_EQ(u.size(), 5u);
   EXPECT_GT(u.back().err_max, 1e-3) << "the uniform run reached 1e-3 at " << u.back().points << " points";
   const double needed = points_for(a, 1e-3);
@@ -133,8 +138,8 @@ TEST(Benchmarks, PeakReachesOneThousandthWithAQuarterOfTheUniformPoints) {
 TEST(Benchmarks, LshapeAdaptiveErrorFallsAtLeastAsPointsToTheMinus08) {
   const auto dir = test::temp_dir("bench-lshape");
   const std::string c = test::source_path("cases/benchmarks/lshape.yaml");
-  ASSERT_EQ(run_mfp("adapt " + c + " -o " + (dir / "run").string() + " --baseline --no-progress", dir).code, 0);
-  const auto a = table(dir / "run"), u = table(dir / "run" / "uniform");
+  const auto a = adapt_table(c, dir / "run", dir, " --baseline");
+  const auto u = table(dir / "run" / "uniform");
   ASSERT_EQ(a.size(), 8u);
   const double adaptive_rate = rate(a, 4), uniform_rate = rate(u, u.size() - 1);
   RecordProperty("adaptive_rate", std::to_string(adaptive_rate));
@@ -156,8 +161,7 @@ class BenchmarkEffectivity : public testing::TestWithParam<const char*> {};
 TEST_P(BenchmarkEffectivity, StaysWithinPoint3To3OnTheLastFourLevels) {
   const auto dir = test::temp_dir(std::string("bench-eff-") + GetParam());
   const std::string c = test::source_path(std::string("cases/benchmarks/") + GetParam() + ".yaml");
-  ASSERT_EQ(run_mfp("adapt " + c + " -o " + (dir / "run").string() + " --no-progress", dir).code, 0);
-  expect_effectivity_in_range(table(dir / "run"), GetParam());
+  expect_effectivity_in_range(adapt_table(c, dir / "run", dir), GetParam());
 }
 
 INSTANTIATE_TEST_SUITE_P(Smooth, BenchmarkEffectivity, testing::Values("analytic", "boundary-layer"),
