@@ -60,4 +60,5 @@ mfp_test(solver_test LINKS mfp_solver SOURCES
 
 mfp_test(adapt_test LINKS mfp_adapt SOURCES
   unit/adapt/metric_ops_test.cpp
-  unit/adapt/estimate_test.cpp)
+  unit/adapt/estimate_test.cpp
+  unit/adapt/next_metrics_test.cpp)

@@ -73,6 +73,7 @@ std::string solve_and_estimate_level(LevelResult& r, const AdaptInputs& in, cons
   r.solve = es.solution.summary;
   r.uh = std::move(es.solution.u);
   r.defect_rows_skipped = es.rows_skipped;
+  r.defect = std::move(es.defect);
   const std::size_t n = r.cloud.size();
   r.uh_corrected.resize(n);
   r.estimate.resize(n);
@@ -124,7 +125,7 @@ AdaptResult run_adaptive(const AdaptInputs& in, const std::function<void(const L
   const AdaptOptions& o = in.adapt;
   const generator::Domain& domain = *in.domain;
   const double size = domain.size();
-  const double h_min = o.h_min > 0.0 ? o.h_min : 1e-5 * size;
+  const double h_min = o.h_min > 0.0 ? o.h_min : 1e-9 * size;
   const double h_max = o.h_max > 0.0 ? o.h_max : 0.1 * size;
   AdaptResult result;
   result.levels = in.first_level;
@@ -186,7 +187,8 @@ AdaptResult run_adaptive(const AdaptInputs& in, const std::function<void(const L
     if (stop.empty() && o.mode == Mode::Adaptive) {
       phase(level, "estimate");
       const std::vector<double>& values = o.estimator == Estimator::Exact && exact_known ? r.exact : r.uh_corrected;
-      NextMetrics next = next_metrics(r.cloud, values, o, domain.area(), h_min, h_max, [&](const char* name) { phase(level, name); });
+      NextMetrics next =
+          next_metrics(r.cloud, values, r.defect, o, domain.area(), h_min, h_max, [&](const char* name) { phase(level, name); });
       r.t_estimate += clock.seconds() - next.seconds_fit;
       r.t_fit = next.seconds_fit;
       r.fit = next.fit;

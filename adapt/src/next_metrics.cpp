@@ -2,59 +2,166 @@
 
 #include "mfp/adapt/estimate.hpp"
 #include "mfp/adapt/metric_ops.hpp"
+#include "mfp/core/error.hpp"
 #include "mfp/core/timer.hpp"
 #include "mfp/solver/stencil.hpp"
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <string>
 
 namespace mfp::adapt {
 
-NextMetrics next_metrics(const core::PointCloud& cloud, const std::vector<double>& values, const AdaptOptions& o, double domain_area,
-                         double h_min, double h_max, const std::function<void(const char*)>& on_phase) {
+std::vector<double> defect_densities(const core::PointCloud& cloud, const std::vector<double>& defect,
+                                     const std::vector<std::vector<int>>& neighbours) {
+  const std::size_t n = cloud.size();
+  // eta_i = |d_i| h_i^2: the local error the row's truncation error contributes.
+  std::vector<double> eta(n, std::numeric_limits<double>::quiet_NaN());
+  std::vector<double> finite;
+  for (std::size_t i = 0; i < n; ++i)
+    if (std::isfinite(defect[i])) finite.push_back(eta[i] = std::abs(defect[i]) / std::sqrt(cloud.metric[i].det()));
+  double median = 1.0, largest = 0.0;
+  for (double e : finite) largest = std::max(largest, e);
+  if (!finite.empty()) {
+    std::nth_element(finite.begin(), finite.begin() + static_cast<std::ptrdiff_t>(finite.size() / 2), finite.end());
+    if (finite[finite.size() / 2] > 0.0) median = finite[finite.size() / 2];
+  }
+  const double floor = 1e-8 * (largest > 0.0 ? largest : 1.0);
+  std::vector<double> out(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    // The root mean square over the node and its neighbours that collocate the PDE (the
+    // defect of one row fluctuates with how its stencil falls; Dirichlet nodes have none).
+    double sum = 0.0;
+    int count = 0;
+    auto add = [&](std::size_t j) {
+      if (!std::isfinite(eta[j])) return;
+      sum += eta[j] * eta[j];
+      ++count;
+    };
+    add(i);
+    for (int j : neighbours[i]) add(static_cast<std::size_t>(j));
+    const double e = std::max(count > 0 ? std::sqrt(sum / count) : median, floor);
+    // eta ~ K h^3 (a truncation error of first order in h on irregular stencils):
+    // equidistributing eta asks h_new ~ h eta^(-1/3), density h_new^-2.
+    out[i] = std::sqrt(cloud.metric[i].det()) * std::pow(e, 2.0 / 3.0);
+  }
+  return out;
+}
+
+namespace {
+
+// The metric of unit determinant with the principal directions of m and its stretch,
+// bounded by max_anisotropy.
+core::Metric2 shape_of(const core::Metric2& m, double max_anisotropy) {
+  const core::Principal p = m.principal();
+  const double stretch = std::min(p.h1 / p.h2, max_anisotropy);
+  return core::Metric2::from_spacing(std::sqrt(stretch), 1.0 / std::sqrt(stretch), std::atan2(p.e1.y(), p.e1.x()));
+}
+
+}  // namespace
+
+NextMetrics next_metrics(const core::PointCloud& cloud, const std::vector<double>& values, const std::vector<double>& defect,
+                         const AdaptOptions& o, double domain_area, double h_min, double h_max,
+                         const std::function<void(const char*)>& on_phase) {
   NextMetrics out;
   core::Stopwatch clock;
   const std::size_t n = cloud.size();
-  // 1. Directional errors along the stencil edges.
   const solver::StencilBuilder stencils(cloud);
-  const auto edges = o.metric_order == 3
-                         ? cubic_directional_errors(cloud, stencils, recover_cubic_forms(cloud, stencils, values), o.anisotropic)
-                         : directional_errors(cloud, stencils, recover_hessians(cloud, stencils, values), o.anisotropic);
+  const bool by_defect = o.size == Size::Defect;
+  MFP_CHECK(!by_defect || defect.size() == n,
+            "next_metrics: the defect has " + std::to_string(defect.size()) + " values for " + std::to_string(n) + " nodes");
+  // 1. Directional errors along the stencil edges (the shape, and with size model the size);
+  // an isotropic metric sized by the defect needs only the stencils' neighbours.
+  std::vector<std::vector<std::pair<int, double>>> edges;
+  const bool needs_model = !by_defect || o.anisotropic;
+  if (needs_model) {
+    edges = o.metric_order == 3 ? cubic_directional_errors(cloud, stencils, recover_cubic_forms(cloud, stencils, values), o.anisotropic)
+                                : directional_errors(cloud, stencils, recover_hessians(cloud, stencils, values), o.anisotropic);
+  } else {
+    edges.resize(n);
+#pragma omp parallel for schedule(dynamic, 256)
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::vector<int> st = stencils.build(static_cast<int>(i), 12);
+      for (std::size_t k = 1; k < st.size(); ++k) edges[i].emplace_back(st[k], 1.0);
+    }
+  }
   out.seconds_recovery = clock.seconds();
   if (on_phase) on_phase("fit");
   clock.restart();
-  // 2. Targets of O(1): divide by the median directional error.
-  std::vector<double> all;
-  for (const auto& e : edges)
-    for (const auto& [j, t] : e) all.push_back(t);
-  std::nth_element(all.begin(), all.begin() + all.size() / 2, all.end());
-  const double tau = all.empty() || all[all.size() / 2] <= 0.0 ? 1.0 : all[all.size() / 2];
-  auto targets = edges;
-  for (auto& e : targets)
-    for (auto& [j, t] : e) t = std::max(t / tau, 1e-12);
-  // 3. The least-squares fit.
-  FitOptions fo = o.fit;
-  fo.anisotropic = o.anisotropic;
-  std::vector<core::Metric2> fitted = fit_metrics(cloud.uv, targets, fo, out.fit);
-  if (!out.fit.usable) {
-    out.seconds_fit = clock.seconds();
-    return out;
+  // 2-3. Targets of O(1) (divided by the median directional error) and the least-squares fit.
+  std::vector<core::Metric2> fitted(n, core::Metric2(1.0, 0.0, 1.0));
+  if (needs_model) {
+    std::vector<double> all;
+    for (const auto& e : edges)
+      for (const auto& [j, t] : e) all.push_back(t);
+    std::nth_element(all.begin(), all.begin() + static_cast<std::ptrdiff_t>(all.size() / 2), all.end());
+    const double tau = all.empty() || all[all.size() / 2] <= 0.0 ? 1.0 : all[all.size() / 2];
+    auto targets = edges;
+    for (auto& e : targets)
+      for (auto& [j, t] : e) t = std::max(t / tau, 1e-12);
+    FitOptions fo = o.fit;
+    fo.anisotropic = o.anisotropic;
+    fitted = fit_metrics(cloud.uv, targets, fo, out.fit);
+    if (!out.fit.usable) {
+      out.seconds_fit = clock.seconds();
+      return out;
+    }
+  } else {
+    out.fit.usable = true;
+    out.fit.message = "not run: an isotropic metric sized by the defect";
   }
-  // 4. Lp normalisation to the next level's point count, each node weighted by the area it
-  // stands for (1 / sqrt(det M) of its own metric, scaled to the domain's area).
+  // 4. The size, normalised to growth x the level's points, each node weighted by the area it
+  // stands for (1 / sqrt(det M) of its own metric, scaled to the domain's area): from the
+  // defect (each metric's shape, det 1, times the density that equidistributes the local
+  // error contributions) or from the model (Lp-optimal scaling of the fitted metrics).
   std::vector<double> area(n);
   double area_sum = 0.0;
   for (std::size_t i = 0; i < n; ++i) area_sum += area[i] = 1.0 / std::sqrt(cloud.metric[i].det());
   for (double& a : area) a *= domain_area / area_sum;
-  out.metrics = lp_normalize(fitted, area, o.growth * static_cast<double>(n), o.lp, o.metric_order);
-  // 5. Clipping.
-  for (auto& m : out.metrics) m = clip(m, h_min, h_max, o.max_anisotropy);
-  // 6. Gradation along the stencil edges.
+  const double target = o.growth * static_cast<double>(n);
+  if (by_defect) {
+    std::vector<std::vector<int>> neighbours(n);
+    for (std::size_t i = 0; i < n; ++i)
+      for (const auto& [j, t] : edges[i]) neighbours[i].push_back(j);
+    const std::vector<double> density = defect_densities(cloud, defect, neighbours);
+    for (std::size_t i = 0; i < n; ++i) fitted[i] = shape_of(fitted[i], o.max_anisotropy).scaled(density[i]);
+    out.metrics = lp_normalize(fitted, area, target, std::numeric_limits<double>::infinity(), 2);
+  } else {
+    out.metrics = lp_normalize(fitted, area, target, o.lp, o.metric_order);
+  }
+  // 5. Clipping (and no spacing more than max_refinement times finer than now: a singularity's
+  // defect asks for ever finer spacing, and a jump of scales in one level leaves lopsided
+  // stencils where the fine cloud meets the coarse one); 6. gradation along the stencil
+  // edges. Both add points (or remove them), so
+  // the scale is corrected until the count is within 10% of the target (at most 8 passes).
   std::vector<std::pair<int, int>> pairs;
   for (std::size_t i = 0; i < n; ++i)
     for (const auto& [j, t] : edges[i])
       if (static_cast<std::size_t>(j) > i) pairs.emplace_back(static_cast<int>(i), j);
-  gradate(cloud.uv, out.metrics, pairs, o.gradation);
+  const std::vector<core::Metric2> normalised = out.metrics;
+  double factor = 1.0;
+  const double cap = o.max_refinement * o.max_refinement;
+  for (int pass = 0; pass < 8; ++pass) {
+    for (std::size_t i = 0; i < n; ++i) {
+      out.metrics[i] = clip(normalised[i].scaled(factor), h_min, h_max, o.max_anisotropy);
+      // At most max_refinement times finer than the node's spacing now (density cap^2).
+      const double now = std::sqrt(cloud.metric[i].det()), next = std::sqrt(out.metrics[i].det());
+      if (next > cap * now) out.metrics[i] = out.metrics[i].scaled(cap * now / next);
+    }
+    gradate(cloud.uv, out.metrics, pairs, o.gradation);
+    double count = 0.0;
+    for (std::size_t i = 0; i < n; ++i) count += std::sqrt(out.metrics[i].det()) * area[i];
+    if (!std::isfinite(count) || !(count > 0.0)) {
+      out.metrics.clear();
+      out.fit.usable = false;
+      out.fit.message = "the next metrics are not finite (their point count is " + std::to_string(count) + ")";
+      out.seconds_fit = clock.seconds();
+      return out;
+    }
+    if (std::abs(std::log(count / target)) < std::log(1.1)) break;
+    factor *= target / count;
+  }
   for (const auto& m : out.metrics) {
     const core::Principal p = m.principal();
     if (p.h1 >= 10.0 * p.h2) ++out.anisotropic_nodes;

@@ -19,14 +19,5 @@ problem:
 adapt:
   levels: 8
   max_points: 60000
-  # The max error sits at the nodes next to the re-entrant corner and falls as h_corner^(2/3);
-  # the L-infinity-optimal scaling (h ~ r^(2/3)) refines the corner fastest and gives the
-  # rate N^-1 in theory; finite p leaves the corner under-refined (docs/adapt.md, "Choosing lp").
-  lp: inf
-  # The estimate's operator: quartic on 50-node stencils. The default cubic one
-  # overestimates the error at the nodes next to the corner 2 to 5 times; the quartic one
-  # keeps the effectivity within 1.5 to 2.4 (docs/adapt.md, "The error estimate").
-  estimate_basis: quartic
-  estimate_stencil: 50
 output:
   dir: out/lshape

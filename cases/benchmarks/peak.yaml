@@ -18,19 +18,9 @@ problem:
 adapt:
   levels: 8
   max_points: 60000
-  # The peak's error is global (pollution from the flanks): the L1-optimal scaling spreads
-  # the points more evenly than the default lp = 4 and reaches a lower max error
-  # (docs/adapt.md, "Choosing lp").
-  lp: 1
-  # The metric from third (and fourth) derivatives, the error of the solver's quadratic
-  # basis: the Hessian leaves the inflection ring r = 0.022 coarse (u'' = 0 there), where the
-  # error is largest. Isotropic: on this round peak the stretched clouds cost the collocation
-  # more accuracy than they save points (docs/adapt.md, "Choosing the metric's order").
-  metric_order: 3
-  anisotropic: false
   # The estimate's operator: quartic on 50-node stencils. The default cubic one is biased
-  # high at the peak's top (effectivity up to 5); the quartic one is within 1.2 to 1.6
-  # (docs/adapt.md, "The error estimate").
+  # high at the peak's top (effectivity up to 7); the quartic one is not (docs/adapt.md,
+  # "Choosing the estimate's operator").
   estimate_basis: quartic
   estimate_stencil: 50
 output:

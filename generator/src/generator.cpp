@@ -172,6 +172,10 @@ std::unique_ptr<core::BackgroundMesh> sample_background(const std::vector<Vec2>&
 void check_point_budget(double ideal, std::size_t max_points, const char* over) {
   if (ideal <= static_cast<double>(max_points)) return;
   std::ostringstream msg;
+  if (!std::isfinite(ideal)) {
+    msg << "the metric's integral of sqrt(det M) over " << over << " is " << ideal << " (the metric is not finite somewhere)";
+    throw core::InputError({"", 0, 0, "metric"}, msg.str());
+  }
   msg << "the metric asks for about " << std::llround(ideal) << " points (integral of sqrt(det M) over " << over
       << "), more than generator.max_points = " << max_points;
   throw core::InputError({"", 0, 0, "generator.max_points"}, msg.str());

@@ -690,9 +690,11 @@ EstimatedSolution solve_and_estimate(const core::PointCloud& cloud, const Proble
   MFP_CHECK(sys3.n_unknowns == sys.n_unknowns, "the higher-order system has other unknowns");
   const Eigen::VectorXd defect = sys3.rhs - sys3.A * x;
   Eigen::VectorXd b = Eigen::VectorXd::Zero(sys.n_unknowns);
+  out.defect.assign(cloud.size(), std::numeric_limits<double>::quiet_NaN());
   for (int r = 0; r < sys.n_unknowns; ++r) {
     if (sys.fixed[r] || sys3.failed[r]) continue;
     b(r) = defect(r) / sys3.scale(r) * sys.scale(r);
+    if (r < sys.n_nodes) out.defect[r] = defect(r) / sys3.scale(r);
   }
   out.rows_skipped = static_cast<std::size_t>(std::count(sys3.failed.begin(), sys3.failed.end(), 1));
   Eigen::VectorXd e;

@@ -78,15 +78,16 @@ double stretch(const std::vector<std::string>& row) {
   return std::sqrt((mean + dev) / (mean - dev));
 }
 
-// Boundary layer, eps = 0.01: anisotropic adaptation reaches the error of isotropic
-// adaptation with at least 2x fewer points, and its cloud is stretched (h1/h2 >= 10) in
-// the layers along x = 1 and y = 1.
+// Boundary layer, eps = 0.01, metrics sized by the recovered Hessian (size: model):
+// anisotropic adaptation reaches the error of isotropic adaptation with at least 2x fewer
+// points, and its cloud is stretched (h1/h2 >= 10) in the layers along x = 1 and y = 1.
 TEST(Benchmarks, BoundaryLayerAnisotropicNeedsHalfThePointsOfIsotropic) {
   const auto dir = test::temp_dir("bench-bl");
   std::string text = slurp(test::source_path("cases/benchmarks/boundary-layer-001.yaml"));
-  text.replace(text.find("levels: 8"), 9, "levels: 5");
+  text.replace(text.find("levels: 8"), 9, "levels: 5\n  size: model\n  anisotropic: true");
   const std::string aniso = test::write_file(dir / "aniso.yaml", text);
-  text.replace(text.find("levels: 5"), 9, "levels: 6\n  anisotropic: false");
+  text.replace(text.find("levels: 5"), 9, "levels: 6");
+  text.replace(text.find("anisotropic: true"), 17, "anisotropic: false");
   const std::string iso = test::write_file(dir / "iso.yaml", text);
   const auto a = adapt_table(aniso, dir / "aniso", dir), i = adapt_table(iso, dir / "iso", dir);
   ASSERT_EQ(a.size(), 5u);
@@ -109,8 +110,8 @@ TEST(Benchmarks, BoundaryLayerAnisotropicNeedsHalfThePointsOfIsotropic) {
   EXPECT_GE(layer[layer.size() / 2], 10.0) << "median h1/h2 in the layers";
 }
 
-// Peak: the adaptive run (cases/benchmarks/peak.yaml: isotropic, third-derivative metric,
-// lp 1) reaches a max error of 1e-3 with at most a quarter of the points the uniform run
+// Peak: the adaptive run (cases/benchmarks/peak.yaml: the default metric, the quartic
+// estimate) reaches a max error of 1e-3 with at most a quarter of the points the uniform run
 // needs. The uniform run still has more than 1e-3 at 103173 points, so it needs more than
 // that; the adaptive run must reach 1e-3 below a quarter of it.
 TEST(Benchmarks, PeakReachesOneThousandthWithAQuarterOfTheUniformPoints) {

@@ -387,10 +387,10 @@ class CaseReader {
   }
 
   void read_adapt(const YAML::Node& g) {
-    yaml_.expect_map(
-        g, "adapt",
-        {"levels", "target_error", "max_points", "estimator", "norm", "lp", "metric_order", "estimate_basis", "estimate_stencil", "h_min",
-         "h_max", "max_anisotropy", "gradation", "mode", "anisotropic", "growth", "coupling", "time_limit", "baseline"});
+    yaml_.expect_map(g, "adapt", {"levels",       "target_error",   "max_points",       "estimator", "norm",           "lp",
+                                  "metric_order", "estimate_basis", "estimate_stencil", "h_min",     "h_max",          "max_anisotropy",
+                                  "gradation",    "mode",           "anisotropic",      "size",      "max_refinement", "growth",
+                                  "coupling",     "time_limit",     "baseline"});
     note(g, "adapt");
     case_.has_adapt = true;
     adapt::AdaptOptions& o = case_.adapt;
@@ -426,6 +426,7 @@ class CaseReader {
     if (g["norm"]) o.norm = pick("norm", {"max", "rms"}) == 0 ? adapt::Norm::Max : adapt::Norm::Rms;
     if (g["mode"]) o.mode = pick("mode", {"adaptive", "uniform"}) == 0 ? adapt::Mode::Adaptive : adapt::Mode::Uniform;
     if (g["anisotropic"]) o.anisotropic = yaml_.boolean(g["anisotropic"], "adapt.anisotropic");
+    if (g["size"]) o.size = pick("size", {"defect", "model"}) == 0 ? adapt::Size::Defect : adapt::Size::Model;
     if (g["baseline"]) case_.adapt_baseline = yaml_.boolean(g["baseline"], "adapt.baseline");
     if (case_.adapt_baseline && o.mode == adapt::Mode::Uniform)
       yaml_.fail(g["baseline"], "adapt.baseline",
@@ -443,6 +444,7 @@ class CaseReader {
     num("h_max", o.h_max);
     num("max_anisotropy", o.max_anisotropy);
     num("gradation", o.gradation);
+    num("max_refinement", o.max_refinement);
     num("growth", o.growth);
     num("coupling", o.fit.coupling);
     num("time_limit", o.time_limit);

@@ -6,7 +6,9 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <numbers>
+#include <string>
 
 namespace mfp::generator {
 namespace {
@@ -132,6 +134,18 @@ TEST(IdealCount, ATinyHoleDoesNotExhaustTheBudget) {
   const double ideal = estimate_ideal_count(d, uniform, &evaluations);
   EXPECT_LT(evaluations, 100'000);
   EXPECT_NEAR(ideal, d.area() / 9e-10, 0.005 * d.area() / 9e-10);
+}
+
+// A metric whose integral is not finite is refused by name, not reported as a huge count.
+TEST(PointBudget, ANonFiniteIntegralIsRefusedAsANonFiniteMetric) {
+  EXPECT_NO_THROW(check_point_budget(100.0, 1000, "the domain"));
+  try {
+    check_point_budget(std::numeric_limits<double>::quiet_NaN(), 1000, "the domain");
+    FAIL() << "a NaN integral was accepted";
+  } catch (const core::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("not finite"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(check_point_budget(2000.0, 1000, "the domain"), core::InputError);
 }
 
 }  // namespace

@@ -3,11 +3,16 @@
 //   1. recover:   directional errors along every stencil edge, from the recovered Hessians
 //                 (metric_order 2) or third and fourth derivatives (metric_order 3) of
 //                 `values` (uh + the defect-correction estimate, or the exact solution);
+//                 skipped for an isotropic metric sized by the defect;
 //   2. scale:     targets of O(1), divided by the median directional error;
 //   3. fit:       the least-squares metric of every node (Ceres, metric_fit.hpp);
-//   4. normalise: Lp-optimal scaling to growth x the level's points (metric_ops.hpp);
+//   4. size:      with size defect, each metric's shape times the density that
+//                 equidistributes the local error |d_i| h_i^2 of the defect d (the default);
+//                 with size model, the Lp-optimal scaling of the fitted metrics; both
+//                 normalised to growth x the level's points (metric_ops.hpp);
 //   5. clip:      spacings within [h_min, h_max], anisotropy within max_anisotropy;
-//   6. grade:     growth per unit metric length bounded by `gradation` along the edges.
+//   6. grade:     growth per unit metric length bounded by `gradation` along the edges;
+//                 steps 5-6 repeat with a corrected scale until the count is within 10%.
 #pragma once
 
 #include "mfp/adapt/metric_fit.hpp"
@@ -28,10 +33,18 @@ struct NextMetrics {
   double seconds_recovery = 0.0, seconds_fit = 0.0;  // step 1; steps 2-6
 };
 
+// The unnormalised density sqrt(det M) of every node that equidistributes eta_i = |d_i| h_i^2
+// (h_i^2 = 1 / sqrt(det) of the node's metric): h_i^-2 eta_i^(2/3), eta the root mean square
+// over the node and its neighbours whose defect is finite (the median where none is).
+std::vector<double> defect_densities(const core::PointCloud& cloud, const std::vector<double>& defect,
+                                     const std::vector<std::vector<int>>& neighbours);
+
+// defect: f - L3 uh at every node (NaN where the PDE is not collocated).
 // domain_area: the area the normalisation spreads the points over; h_min, h_max: the
 // resolved bounds (AdaptOptions' zeros replaced by their defaults). on_phase, when given,
 // is called with "fit" as step 2 starts.
-NextMetrics next_metrics(const core::PointCloud& cloud, const std::vector<double>& values, const AdaptOptions& o, double domain_area,
-                         double h_min, double h_max, const std::function<void(const char*)>& on_phase = {});
+NextMetrics next_metrics(const core::PointCloud& cloud, const std::vector<double>& values, const std::vector<double>& defect,
+                         const AdaptOptions& o, double domain_area, double h_min, double h_max,
+                         const std::function<void(const char*)>& on_phase = {});
 
 }  // namespace mfp::adapt

@@ -20,26 +20,31 @@ struct FitOptions {
 enum class Estimator { Recovery, Exact };
 enum class Norm { Max, Rms };
 enum class Mode { Adaptive, Uniform };
+// Where the next metric's size comes from: the defect of the solve (the scheme's truncation
+// error at uh, equidistributed) or the recovered derivatives' error model (Lp-optimal).
+enum class Size { Defect, Model };
 
 struct AdaptOptions {
   int levels = 8;                    // levels to run at most (>= 1)
   double target_error = 0.0;         // stop when the estimate (or the true error with estimator exact) is below; 0: off
   std::size_t max_points = 200'000;  // stop before a level would exceed this many points
   Estimator estimator = Estimator::Recovery;
-  Norm norm = Norm::Max;  // the norm of the stopping test and of the report's headline error
-  double lp = 4.0;        // p of the Lp-optimal normalisation (> 0, or infinity)
-  int metric_order = 2;   // derivatives that drive the metric: 2 (Hessian) or 3 (third derivatives)
+  Norm norm = Norm::Max;     // the norm of the stopping test and of the report's headline error
+  Size size = Size::Defect;  // docs/adapt.md, "The size of the next metric"
+  double lp = 4.0;           // p of the Lp-optimal normalisation with size model (> 0, or infinity)
+  int metric_order = 2;      // derivatives that drive the metric: 2 (Hessian) or 3 (third derivatives)
   // The operator of the defect-correction estimate: its basis (cubic or quartic) and stencil
   // size (docs/adapt.md, "The error estimate").
   solver::Basis estimate_basis = solver::Basis::Cubic;
   int estimate_stencil = 30;      // in [basis size + 2, 60]
-  double h_min = 0.0;             // smallest spacing (0: 1e-5 x model size)
+  double h_min = 0.0;             // smallest spacing (0: 1e-9 x model size)
   double h_max = 0.0;             // largest spacing (0: 0.1 x model size)
   double max_anisotropy = 100.0;  // largest h1 / h2 (>= 1)
   double gradation = 1.3;         // growth factor beta per unit metric length (>= 1)
+  double max_refinement = 4.0;    // no node's spacing more than this many times finer than at the level before (>= 1)
   double growth = 2.0;            // target point count of level k+1 = growth x points of level k (> 1)
   Mode mode = Mode::Adaptive;     // uniform: the case's spacing halved at every level
-  bool anisotropic = true;        // false: isotropic metrics
+  bool anisotropic = false;       // true: the shape (and with size model the size) from the recovered derivatives
   double time_limit = 0.0;        // seconds; 0: none. No level starts that would end past it
   FitOptions fit;
 
@@ -64,6 +69,7 @@ inline std::string AdaptOptions::validate() const {
   else if (h_min > 0.0 && h_max > 0.0 && h_min > h_max) out << "h_min = " << h_min << " must not exceed h_max = " << h_max;
   else if (!(max_anisotropy >= 1.0)) out << "max_anisotropy = " << max_anisotropy << " must be >= 1";
   else if (!(gradation >= 1.0)) out << "gradation = " << gradation << " must be >= 1";
+  else if (!(max_refinement >= 1.0)) out << "max_refinement = " << max_refinement << " must be >= 1";
   else if (!(growth > 1.0)) out << "growth = " << growth << " must be > 1";
   else if (!(time_limit >= 0.0)) out << "time_limit = " << time_limit << " must be >= 0";
   return out.str();

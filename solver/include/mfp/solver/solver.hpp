@@ -67,6 +67,9 @@ Solution solve(const core::PointCloud& cloud, const Problem& problem, const Solv
 struct EstimatedSolution {
   Solution solution;
   std::vector<double> error;  // estimated u - uh at every node (empty unless estimated)
+  // f - L3 uh at every node where the PDE is collocated (the scheme's truncation error at uh,
+  // in the units of f); NaN at Dirichlet nodes and rows skipped. Empty unless estimated.
+  std::vector<double> defect;
   bool estimated = false;
   std::string message;           // why there is no estimate, when there is none
   std::size_t rows_skipped = 0;  // rows whose higher-order stencil stayed rank deficient (defect 0)

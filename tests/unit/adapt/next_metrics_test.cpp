@@ -1,0 +1,65 @@
+// The next level's metrics sized by the defect: equidistribution of |d| h^2, the neighbours'
+// mean where a node has no defect, and the refinement cap.
+#include "mfp/adapt/next_metrics.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+namespace mfp::adapt {
+namespace {
+
+// An n x n grid of interior nodes with spacing h on [0, 1]^2 (isotropic metrics 1 / h^2).
+core::PointCloud grid(int n) {
+  core::PointCloud c;
+  const double h = 1.0 / (n - 1);
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i)
+      c.add({i * h, j * h}, {i * h, j * h, 0.0}, core::NodeKind::Interior, -1, {0.0, 0.0}, core::Metric2(1 / (h * h), 0.0, 1 / (h * h)));
+  return c;
+}
+
+TEST(DefectDensities, EquidistributeTheLocalErrorOfTheDefect) {
+  const core::PointCloud c = grid(5);
+  const double h = 0.25;
+  std::vector<double> d(c.size(), 1.0);
+  d[3] = 8.0;                                  // eta 8x larger: h_new 2x finer, density 4x
+  d[7] = std::numeric_limits<double>::quiet_NaN();  // a Dirichlet node: its neighbours' mean
+  std::vector<std::vector<int>> nb(c.size());
+  nb[7] = {6, 8};
+  const std::vector<double> rho = defect_densities(c, d, nb);
+  const double base = std::pow(h * h, 2.0 / 3.0) / (h * h);  // h^-2 (|d| h^2)^(2/3)
+  EXPECT_NEAR(rho[0], base, 1e-12 * base);
+  EXPECT_NEAR(rho[3] / rho[0], 4.0, 1e-12);
+  EXPECT_NEAR(rho[7], base, 1e-12 * base);
+  // The root mean square over the neighbours: sqrt((1 + 64) / 2) for a node next to node 3.
+  nb[2] = {3};
+  EXPECT_NEAR(defect_densities(c, d, nb)[2] / base, std::pow(std::sqrt(65.0 / 2.0), 2.0 / 3.0), 1e-12);
+}
+
+TEST(NextMetrics, SizedByTheDefectRefineWhereItIsLargeAndAtMostByMaxRefinement) {
+  const core::PointCloud c = grid(21);
+  std::vector<double> d(c.size(), 1.0), u(c.size(), 0.0);
+  const std::size_t centre = 10 * 21 + 10;
+  d[centre] = 1e12;  // a singular row: its spacing wants to fall by 1e4
+  AdaptOptions o;    // the defaults: isotropic, sized by the defect, max_refinement 4
+  const NextMetrics m = next_metrics(c, u, d, o, 1.0, 1e-9, 0.5);
+  ASSERT_TRUE(m.fit.usable) << m.fit.message;
+  ASSERT_EQ(m.metrics.size(), c.size());
+  double densest = 0.0, away = 0.0;
+  for (std::size_t i = 0; i < c.size(); ++i) {
+    const double ratio = std::sqrt(m.metrics[i].det()) / std::sqrt(c.metric[i].det());
+    densest = std::max(densest, ratio);
+    if (i == 0) away = ratio;
+    EXPECT_LE(ratio, 16.0 * (1.0 + 1e-12)) << "node " << i;  // spacing at most 4x finer
+    EXPECT_NEAR(m.metrics[i].b(), 0.0, 1e-9 * m.metrics[i].a());  // isotropic
+  }
+  EXPECT_GT(densest, 8.0 * away);  // refined at the singular row
+  o.max_refinement = 100.0;
+  const NextMetrics free = next_metrics(c, u, d, o, 1.0, 1e-9, 0.5);
+  EXPECT_GT(std::sqrt(free.metrics[centre].det()) / std::sqrt(c.metric[centre].det()), 2.0 * 16.0);  // the cap is what held it
+}
+
+}  // namespace
+}  // namespace mfp::adapt
