@@ -24,7 +24,7 @@ TEST(DefectDensities, EquidistributeTheLocalErrorOfTheDefect) {
   const core::PointCloud c = grid(5);
   const double h = 0.25;
   std::vector<double> d(c.size(), 1.0);
-  d[3] = 8.0;                                  // eta 8x larger: h_new 2x finer, density 4x
+  d[3] = 8.0;                                       // eta 8x larger: h_new 2x finer, density 4x
   d[7] = std::numeric_limits<double>::quiet_NaN();  // a Dirichlet node: its neighbours' mean
   std::vector<std::vector<int>> nb(c.size());
   nb[7] = {6, 8};
@@ -52,7 +52,7 @@ TEST(NextMetrics, SizedByTheDefectRefineWhereItIsLargeAndAtMostByMaxRefinement) 
     const double ratio = std::sqrt(m.metrics[i].det()) / std::sqrt(c.metric[i].det());
     densest = std::max(densest, ratio);
     if (i == 0) away = ratio;
-    EXPECT_LE(ratio, 16.0 * (1.0 + 1e-12)) << "node " << i;  // spacing at most 4x finer
+    EXPECT_LE(ratio, 16.0 * (1.0 + 1e-12)) << "node " << i;       // spacing at most 4x finer
     EXPECT_NEAR(m.metrics[i].b(), 0.0, 1e-9 * m.metrics[i].a());  // isotropic
   }
   EXPECT_GT(densest, 8.0 * away);  // refined at the singular row
