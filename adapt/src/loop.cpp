@@ -132,8 +132,8 @@ AdaptResult run_adaptive(const AdaptInputs& in, const std::function<void(const L
   solver::SolverOptions higher = in.solver;
   // The defect's operator is applied, never inverted: wide weights on large stencils make it
   // the most accurate (docs/adapt.md, "The error estimate").
-  higher.basis = o.estimate_basis;
-  higher.stencil_size = std::max(higher.stencil_size, o.estimate_stencil);
+  higher.basis = o.estimate_operator_basis();
+  higher.stencil_size = std::max(higher.stencil_size, o.estimate_operator_stencil());
   higher.weight_width = 0.3;
   const bool exact_known = static_cast<bool>(in.problem.exact);
   auto phase = [&](int level, const char* name) {

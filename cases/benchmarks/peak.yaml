@@ -18,10 +18,5 @@ problem:
 adapt:
   levels: 8
   max_points: 60000
-  # The estimate's operator: quartic on 50-node stencils. The default cubic one is biased
-  # high at the peak's top (effectivity up to 7); the quartic one is not (docs/adapt.md,
-  # "Choosing the estimate's operator").
-  estimate_basis: quartic
-  estimate_stencil: 50
 output:
   dir: out/peak

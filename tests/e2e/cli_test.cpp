@@ -385,7 +385,7 @@ INSTANTIATE_TEST_SUITE_P(
                 solve_case(kGoodProblem, "adapt: {estimate_basis: quartic, estimate_stencil: 16}\n"), 15, "adapt.estimate_stencil",
                 "must be in [17, 60] for the quartic estimate"},
         BadCase{"estimate-stencil-too-large", solve_case(kGoodProblem, "adapt: {estimate_stencil: 61}\n"), 15, "adapt.estimate_stencil",
-                "must be in [12, 60] for the cubic estimate"},
+                "must be in [17, 60] for the quartic estimate"},
         BadCase{"gradation-below-one", solve_case(kGoodProblem, "adapt: {gradation: 0.9}\n"), 15, "adapt.gradation", "must be >= 1"},
         BadCase{"anisotropy-below-one", solve_case(kGoodProblem, "adapt: {max_anisotropy: 0.5}\n"), 15, "adapt.max_anisotropy",
                 "must be >= 1"},

@@ -5,6 +5,7 @@
 #include "mfp/solver/options.hpp"
 
 #include <cstddef>
+#include <optional>
 #include <sstream>
 #include <string>
 
@@ -35,8 +36,10 @@ struct AdaptOptions {
   int metric_order = 2;      // derivatives that drive the metric: 2 (Hessian) or 3 (third derivatives)
   // The operator of the defect-correction estimate: its basis (cubic or quartic) and stencil
   // size (docs/adapt.md, "The error estimate").
-  solver::Basis estimate_basis = solver::Basis::Cubic;
-  int estimate_stencil = 30;      // in [basis size + 2, 60]
+  // Unset: quartic on 50 nodes for isotropic metrics, cubic on 30 for anisotropic ones (large
+  // quartic stencils reach across a layer from outside it on stretched clouds).
+  std::optional<solver::Basis> estimate_basis;
+  int estimate_stencil = 0;       // in [basis size + 2, 60]; 0: 50 for quartic, 30 for cubic
   double h_min = 0.0;             // smallest spacing (0: 1e-9 x model size)
   double h_max = 0.0;             // largest spacing (0: 0.1 x model size)
   double max_anisotropy = 100.0;  // largest h1 / h2 (>= 1)
@@ -47,6 +50,14 @@ struct AdaptOptions {
   bool anisotropic = false;       // true: the shape (and with size model the size) from the recovered derivatives
   double time_limit = 0.0;        // seconds; 0: none. No level starts that would end past it
   FitOptions fit;
+
+  // The estimate's operator as resolved from the two above.
+  solver::Basis estimate_operator_basis() const {
+    return estimate_basis ? *estimate_basis : anisotropic ? solver::Basis::Cubic : solver::Basis::Quartic;
+  }
+  int estimate_operator_stencil() const {
+    return estimate_stencil > 0 ? estimate_stencil : estimate_operator_basis() == solver::Basis::Quartic ? 50 : 30;
+  }
 
   // "" when valid, else what is wrong (the field, its value, the constraint).
   std::string validate() const;
@@ -59,10 +70,10 @@ inline std::string AdaptOptions::validate() const {
   else if (max_points < 1) out << "max_points must be >= 1";
   else if (!(lp > 0.0)) out << "lp = " << lp << " must be > 0";
   else if (metric_order != 2 && metric_order != 3) out << "metric_order = " << metric_order << " must be 2 or 3";
-  else if (estimate_basis == solver::Basis::Quadratic)
+  else if (estimate_operator_basis() == solver::Basis::Quadratic)
     out << "estimate_basis must be cubic or quartic (the solve's own basis is quadratic)";
-  else if (const int m = solver::basis_size(estimate_basis); estimate_stencil < m + 2 || estimate_stencil > 60)
-    out << "estimate_stencil = " << estimate_stencil << " must be in [" << m + 2 << ", 60] for the " << solver::basis_name(estimate_basis)
+  else if (const int m = solver::basis_size(estimate_operator_basis()), st = estimate_operator_stencil(); st < m + 2 || st > 60)
+    out << "estimate_stencil = " << st << " must be in [" << m + 2 << ", 60] for the " << solver::basis_name(estimate_operator_basis())
         << " estimate";
   else if (!(h_min >= 0.0)) out << "h_min = " << h_min << " must be >= 0";
   else if (!(h_max >= 0.0)) out << "h_max = " << h_max << " must be >= 0";
