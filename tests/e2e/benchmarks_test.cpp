@@ -1,6 +1,6 @@
-// The adaptive benchmarks' acceptance figures (issue 5): the lshape rate, the peak's
-// quarter of the uniform points, the boundary layer's anisotropic gain, and the estimate's
-// effectivity within [0.3, 3] on the last four levels of every benchmark.
+// The adaptive benchmarks' acceptance figures: the lshape rate, the peak's quarter of the
+// uniform points, the boundary layer's anisotropic gain (issue 5), and issue 13's rate,
+// effectivity and uniform targets with the defaults at a reduced size.
 #include "cli_support.hpp"
 
 #include <gtest/gtest.h>
@@ -154,16 +154,51 @@ TEST(Benchmarks, LshapeAdaptiveErrorFallsAtLeastAsPointsToTheMinus08) {
   EXPECT_NE(report.find("uniform/level-00/cloud.svg"), std::string::npos);
 }
 
-// The two benchmarks not run above, adaptively to their case files' last level.
-class BenchmarkEffectivity : public testing::TestWithParam<const char*> {};
-
-TEST_P(BenchmarkEffectivity, StaysWithinPoint3To3OnTheLastFourLevels) {
-  const auto dir = test::temp_dir(std::string("bench-eff-") + GetParam());
-  const std::string c = test::source_path(std::string("cases/benchmarks/") + GetParam() + ".yaml");
-  expect_effectivity_in_range(adapt_table(c, dir / "run", dir), GetParam());
+// The error of a run at n points by log-log interpolation between its levels, or along the
+// slope of its last two levels beyond them (as `mfp bench` prints "uniform at N").
+double error_at(const std::vector<Level>& run, double n) {
+  for (std::size_t k = 1; k < run.size(); ++k)
+    if (run[k].points >= n) {
+      const double t = std::log(n / run[k - 1].points) / std::log(run[k].points / run[k - 1].points);
+      return std::exp(std::log(run[k - 1].err_max) + t * std::log(run[k].err_max / run[k - 1].err_max));
+    }
+  const Level &a = run[run.size() - 2], &b = run.back();
+  const double slope = std::log(b.err_max / a.err_max) / std::log(b.points / a.points);
+  return b.err_max * std::pow(n / b.points, slope);
 }
 
-INSTANTIATE_TEST_SUITE_P(Smooth, BenchmarkEffectivity, testing::Values("analytic", "boundary-layer"),
+// Issue 13's acceptance, at a size that fits the test budget (max_points 20000, about six
+// levels), with the defaults on the benchmarks that meet it today (docs/adapt.md lists the
+// others and why): the rate over the last four levels >= 0.9, no level's error above 1.5x the
+// previous one's, the effectivity within [0.5, 2] on the last four levels, and the final
+// error below the uniform baseline's at the same points.
+class DefaultLoop : public testing::TestWithParam<const char*> {};
+
+TEST_P(DefaultLoop, MeetsTheRateEffectivityAndUniformTargetsAtTwentyThousandPoints) {
+  const auto dir = test::temp_dir(std::string("bench-ci-") + GetParam());
+  std::string text = slurp(test::source_path(std::string("cases/benchmarks/") + GetParam() + ".yaml"));
+  text.replace(text.find("max_points: 60000"), 17, "max_points: 20000");
+  const std::string c = test::write_file(dir / "case.yaml", text);
+  const auto a = adapt_table(c, dir / "run", dir, " --baseline");
+  const auto u = table(dir / "run" / "uniform");
+  ASSERT_GE(a.size(), 5u);
+  ASSERT_GE(u.size(), 2u);
+  const double r = rate(a, 4);
+  RecordProperty("rate", std::to_string(r));
+  EXPECT_GE(r, 0.9);
+  for (std::size_t k = 1; k < a.size(); ++k) EXPECT_LE(a[k].err_max, 1.5 * a[k - 1].err_max) << "level " << k;
+  for (std::size_t k = a.size() - 4; k < a.size(); ++k) {
+    EXPECT_GE(a[k].effectivity, 0.5) << "level " << k;
+    EXPECT_LE(a[k].effectivity, 2.0) << "level " << k;
+  }
+  const double uniform = error_at(u, a.back().points);
+  RecordProperty("uniform_at_n", std::to_string(uniform));
+  EXPECT_LT(a.back().err_max, uniform) << a.back().points << " points";
+}
+
+INSTANTIATE_TEST_SUITE_P(Suite, DefaultLoop,
+                         testing::Values("analytic", "boundary-layer-001", "corner-135", "corner-315", "lshape", "wave-front-mild",
+                                         "wave-front-well"),
                          [](const testing::TestParamInfo<const char*>& i) {
                            std::string s = i.param;
                            std::replace(s.begin(), s.end(), '-', '_');
