@@ -76,8 +76,9 @@ NextMetrics next_metrics(const core::PointCloud& cloud, const std::vector<double
   std::vector<std::vector<std::pair<int, double>>> edges;
   const bool needs_model = !by_defect || o.anisotropic;
   if (needs_model) {
-    edges = o.metric_order == 3 ? cubic_directional_errors(cloud, stencils, recover_cubic_forms(cloud, stencils, values), o.anisotropic)
-                                : directional_errors(cloud, stencils, recover_hessians(cloud, stencils, values), o.anisotropic);
+    edges = o.metric_order_resolved() == 3
+                ? cubic_directional_errors(cloud, stencils, recover_cubic_forms(cloud, stencils, values), o.anisotropic)
+                : directional_errors(cloud, stencils, recover_hessians(cloud, stencils, values), o.anisotropic);
   } else {
     edges.resize(n);
 #pragma omp parallel for schedule(dynamic, 256)
@@ -128,7 +129,7 @@ NextMetrics next_metrics(const core::PointCloud& cloud, const std::vector<double
     for (std::size_t i = 0; i < n; ++i) fitted[i] = shape_of(fitted[i], o.max_anisotropy).scaled(density[i]);
     out.metrics = lp_normalize(fitted, area, target, std::numeric_limits<double>::infinity(), 2);
   } else {
-    out.metrics = lp_normalize(fitted, area, target, o.lp, o.metric_order);
+    out.metrics = lp_normalize(fitted, area, target, o.lp, o.metric_order_resolved());
   }
   // 5. Clipping (and no spacing more than max_refinement times finer than now: a singularity's
   // defect asks for ever finer spacing, and a jump of scales in one level leaves lopsided

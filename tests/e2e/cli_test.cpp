@@ -378,6 +378,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"unknown-mode", solve_case(kGoodProblem, "adapt: {mode: random}\n"), 15, "adapt.mode", "unknown mode"},
         BadCase{"lp-zero", solve_case(kGoodProblem, "adapt: {lp: 0}\n"), 15, "adapt.lp", "must be > 0"},
         BadCase{"levels-beyond-int", solve_case(kGoodProblem, "adapt: {levels: 1e12}\n"), 15, "adapt.levels", "at most 1e9"},
+        BadCase{"metric-order-zero", solve_case(kGoodProblem, "adapt: {metric_order: 0}\n"), 15, "adapt.metric_order", "must be 2 or 3"},
         BadCase{"metric-order-four", solve_case(kGoodProblem, "adapt: {metric_order: 4}\n"), 15, "adapt.metric_order", "must be 2 or 3"},
         BadCase{"estimate-basis-quadratic", solve_case(kGoodProblem, "adapt: {estimate_basis: quadratic}\n"), 15, "adapt.estimate_basis",
                 "unknown estimate_basis 'quadratic'; one of cubic, quartic"},

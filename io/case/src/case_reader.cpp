@@ -413,7 +413,10 @@ class CaseReader {
       }
     };
     if (g["levels"]) o.levels = yaml_.small_integer(g["levels"], "adapt.levels");
-    if (g["metric_order"]) o.metric_order = yaml_.small_integer(g["metric_order"], "adapt.metric_order");
+    if (g["metric_order"]) {
+      o.metric_order = yaml_.small_integer(g["metric_order"], "adapt.metric_order");
+      if (o.metric_order == 0) yaml_.fail(g["metric_order"], "adapt.metric_order", "metric_order = 0 must be 2 or 3");
+    }
     if (g["estimate_basis"])
       o.estimate_basis = pick("estimate_basis", {"cubic", "quartic"}) == 0 ? solver::Basis::Cubic : solver::Basis::Quartic;
     if (g["estimate_stencil"]) o.estimate_stencil = yaml_.small_integer(g["estimate_stencil"], "adapt.estimate_stencil");

@@ -33,7 +33,9 @@ struct AdaptOptions {
   Norm norm = Norm::Max;     // the norm of the stopping test and of the report's headline error
   Size size = Size::Defect;  // docs/adapt.md, "The size of the next metric"
   double lp = 4.0;           // p of the Lp-optimal normalisation with size model (> 0, or infinity)
-  int metric_order = 2;      // derivatives that drive the metric: 2 (Hessian) or 3 (third derivatives)
+  // Derivatives that drive the metric's shape (and with size model its size): 2 (Hessian) or
+  // 3 (third derivatives); 0: 3 with size defect, 2 with size model.
+  int metric_order = 0;
   // The operator of the defect-correction estimate: its basis (cubic or quartic) and stencil
   // size (docs/adapt.md, "The error estimate").
   // Unset: quartic on 50 nodes for isotropic metrics, cubic on 30 for anisotropic ones (large
@@ -51,6 +53,7 @@ struct AdaptOptions {
   double time_limit = 0.0;        // seconds; 0: none. No level starts that would end past it
   FitOptions fit;
 
+  int metric_order_resolved() const { return metric_order != 0 ? metric_order : size == Size::Defect ? 3 : 2; }
   // The estimate's operator as resolved from the two above.
   solver::Basis estimate_operator_basis() const {
     return estimate_basis ? *estimate_basis : anisotropic ? solver::Basis::Cubic : solver::Basis::Quartic;
@@ -69,7 +72,7 @@ inline std::string AdaptOptions::validate() const {
   else if (!(target_error >= 0.0)) out << "target_error = " << target_error << " must be >= 0";
   else if (max_points < 1) out << "max_points must be >= 1";
   else if (!(lp > 0.0)) out << "lp = " << lp << " must be > 0";
-  else if (metric_order != 2 && metric_order != 3) out << "metric_order = " << metric_order << " must be 2 or 3";
+  else if (metric_order != 0 && metric_order != 2 && metric_order != 3) out << "metric_order = " << metric_order << " must be 2 or 3";
   else if (estimate_operator_basis() == solver::Basis::Quadratic)
     out << "estimate_basis must be cubic or quartic (the solve's own basis is quadratic)";
   else if (const int m = solver::basis_size(estimate_operator_basis()), st = estimate_operator_stencil(); st < m + 2 || st > 60)
