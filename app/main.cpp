@@ -102,7 +102,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "mfp: %s\n", e.what());
     return 2;
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "mfp: internal error: %s\n", e.what());
+    std::fprintf(stderr, "mfp: internal error: %s\n", mfp::core::printable(e.what()).c_str());
     return 1;
   }
   return 0;

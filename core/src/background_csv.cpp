@@ -43,7 +43,13 @@ void read_csv_columns(const std::string& path, const std::string& key, const std
   std::vector<int> col(names.size(), -1);
   for (std::size_t k = 0; k < names.size(); ++k) {
     for (std::size_t i = 0; i < header.size(); ++i)
-      if (header[i] == names[k]) col[k] = static_cast<int>(i);
+      if (header[i] == names[k]) {
+        if (col[k] >= 0)
+          throw InputError({path, line_no, 0, key}, "the header has the column '" + names[k] + "' twice (columns " +
+                                                        std::to_string(col[k] + 1) + " and " + std::to_string(i + 1) + "; expected " +
+                                                        expected + ")");
+        col[k] = static_cast<int>(i);
+      }
     if (col[k] < 0) throw InputError({path, line_no, 0, key}, "the header has no column '" + names[k] + "' (expected " + expected + ")");
   }
   std::vector<double> v(names.size());

@@ -132,6 +132,7 @@ void expect_refused(const std::string& command, const BadCase& bc) {
   const auto dir = test::temp_dir("cli-" + command + "-bad-" + bc.name);
   const std::string path = test::write_file(dir / "case.yaml", bc.yaml);
   test::write_file(dir / "bad.csv", "x,y,m11,m12,m22\n0,0,1,0\n");
+  test::write_file(dir / "twice.csv", "x,y,m11,x,m12,m22\n0,0,1,5,0,1\n");
   const std::string out_flag = command == "check" ? "" : " -o " + (dir / "out").string();
   const CliRun r = run_mfp(command + " " + path + out_flag, dir);
   ::testing::Test::RecordProperty("message_" + command, r.err.substr(0, r.err.find('\n')));
@@ -165,6 +166,8 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"self-intersecting",
                 with_curves("    - {id: a, type: polyline, points: [[0,0],[1,1],[1,0],[0,1]], closed: true}\n", "    - [a]\n"), 5,
                 "geometry.loops[0]", "intersects itself"},
+        BadCase{"control-character-in-an-id", with_curves(kCurveAB, "    - [\"a\\x02c\"]\n"), 5, "geometry.loops[0][0]",
+                "no curve has the id 'a\\x02c'"},
         BadCase{"hole-outside",
                 with_curves(kCurveAB + "    - {id: h, type: circle, center: [3,3], radius: 0.2}\n", "    - [a]\n    - [h]\n"), 7,
                 "geometry.loops[1]", "outside"},
@@ -190,6 +193,8 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"unknown-variable", with_metric("metric: {h: \"0.1 + t\"}\n"), 6, "metric.h", "cannot parse"},
         BadCase{"missing-background", with_metric("metric: {background: nowhere.csv}\n"), 6, "metric.background", "cannot open"},
         BadCase{"malformed-background", with_metric("metric: {background: bad.csv}\n"), 2, "metric.background", "fields"},
+        BadCase{"background-column-twice", with_metric("metric: {background: twice.csv}\n"), 1, "metric.background",
+                "the column 'x' twice (columns 1 and 4"},
         BadCase{"too-many-points", with_metric("metric: {h: 0.001}\ngenerator: {max_points: 1000}\n"), 7, "generator.max_points",
                 "more than generator.max_points"},
         BadCase{"a-billion-points", with_metric("metric: {h: 3e-5}\n"), 0, "generator.max_points", "about 1"},

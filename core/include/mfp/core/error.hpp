@@ -31,6 +31,10 @@ class InputError : public std::runtime_error {
   std::string message_;
 };
 
+// s with its control characters (below 0x20, and 0x7f) written as \xNN, so that a message
+// quoting an id or a key from the input stays one printable line.
+std::string printable(const std::string& s);
+
 // A broken invariant: a bug in mfp, not in the input.
 class InternalError : public std::logic_error {
  public:
