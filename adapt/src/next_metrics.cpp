@@ -110,6 +110,7 @@ NextMetrics next_metrics(const core::PointCloud& cloud, const std::vector<double
     }
   } else {
     out.fit.usable = true;
+    out.fit.ran = false;
     out.fit.message = "not run: an isotropic metric sized by the defect";
   }
   // 4. The size, normalised to growth x the level's points, each node weighted by the area it

@@ -33,6 +33,7 @@ LevelRecord level_record(const adapt::LevelResult& r, bool exact) {
   o.fit_final_cost = r.fit.final_cost;
   o.fit_seconds = r.fit.seconds;
   o.fit_iterations = r.fit.iterations;
+  o.fit_ran = r.fit.ran;
   o.anisotropic_nodes = r.anisotropic_nodes;
   o.max_stretch = r.max_stretch;
   o.has_next = !r.next.empty();
@@ -61,8 +62,11 @@ nlohmann::json to_json(const LevelRecord& r) {
     j["times"] = {{"generate", r.t_generate}, {"solve", r.t_solve}, {"estimate", r.t_estimate}, {"fit", r.t_fit}, {"total", r.t_total}};
   else j["times"] = nullptr;
   j["quality"] = {{"alpha_histogram", r.alpha_histogram}, {"nc_histogram", r.nc_histogram}};
-  j["fit"] = {
-      {"initial_cost", r.fit_initial_cost}, {"final_cost", r.fit_final_cost}, {"iterations", r.fit_iterations}, {"seconds", r.fit_seconds}};
+  j["fit"] = {{"initial_cost", r.fit_initial_cost},
+              {"final_cost", r.fit_final_cost},
+              {"iterations", r.fit_iterations},
+              {"seconds", r.fit_seconds},
+              {"ran", r.fit_ran}};
   j["next_metric"] = {{"written", r.has_next}, {"anisotropic_nodes", r.anisotropic_nodes}, {"max_stretch", r.max_stretch}};
   return j;
 }
@@ -95,6 +99,7 @@ LevelRecord level_record_from_json(const nlohmann::json& j) {
   r.fit_final_cost = f.at("final_cost").get<double>();
   r.fit_iterations = f.at("iterations").get<int>();
   r.fit_seconds = f.at("seconds").get<double>();
+  r.fit_ran = f.value("ran", true);
   const auto& n = j.at("next_metric");
   r.has_next = n.at("written").get<bool>();
   r.anisotropic_nodes = n.at("anisotropic_nodes").get<std::size_t>();
@@ -197,8 +202,8 @@ std::string adapt_report_html(const std::string& case_name, const std::vector<Re
       } else {
         o << '-';
       }
-      o << "</td>" << q << "<td>" << (l.has_next ? sci(l.fit_final_cost) : "-") << "</td><td>"
-        << (l.has_next ? std::to_string(l.fit_iterations) : "-") << "</td>" << times << "</tr>\n";
+      o << "</td>" << q << "<td>" << (l.has_next && l.fit_ran ? sci(l.fit_final_cost) : "-") << "</td><td>"
+        << (l.has_next && l.fit_ran ? std::to_string(l.fit_iterations) : "-") << "</td>" << times << "</tr>\n";
     }
     o << "</table>\n";
     std::vector<std::string> rows;

@@ -1,4 +1,5 @@
 #include "mfp/io/writers.hpp"
+#include "mfp/io/adapt_output.hpp"
 #include "mfp/io/plot.hpp"
 
 #include "support.hpp"
@@ -73,6 +74,29 @@ TEST(Plot, LogLogAtInterpolatesAndExtrapolatesAlongTheRate) {
   EXPECT_NEAR(loglog_at(curve, 1.0, 4, &extrapolated), 10.0, 1e-9);
   EXPECT_TRUE(extrapolated);
   EXPECT_TRUE(std::isnan(loglog_at({{10, 1.0}}, 100, 4)));
+}
+
+// level.json says whether the next metric needed a fit (an isotropic metric sized by the
+// defect does not), and reads back what it wrote; files of earlier versions read as a fit.
+TEST(LevelJson, RecordsWhetherTheFitRanAndReadsItBack) {
+  LevelRecord r;
+  r.points = 10;
+  r.has_next = true;
+  r.fit_ran = false;
+  const nlohmann::json j = to_json(r);
+  EXPECT_FALSE(j.at("fit").at("ran").get<bool>());
+  EXPECT_FALSE(level_record_from_json(j).fit_ran);
+  r.fit_ran = true;
+  nlohmann::json old = to_json(r);
+  EXPECT_TRUE(level_record_from_json(old).fit_ran);
+  old["fit"].erase("ran");
+  EXPECT_TRUE(level_record_from_json(old).fit_ran);
+  // The report shows no fit cost or iterations for a level whose fit did not run.
+  r.fit_ran = false;
+  r.fit_final_cost = 12.5;
+  ReportRun run;
+  run.levels = {r};
+  EXPECT_EQ(adapt_report_html("c", {run}).find("1.250e+01"), std::string::npos);
 }
 
 }  // namespace

@@ -22,6 +22,7 @@ struct FitSummary {
   int iterations = 0;
   double seconds = 0.0;
   bool usable = false;
+  bool ran = true;  // false: no fit was needed (an isotropic metric sized by the defect)
   std::string message;
 
   // One line: "fit: cost 12.3 -> 4.56 in 7 iterations, 0.21 s" (or "fit failed: ...").
