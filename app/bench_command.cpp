@@ -51,6 +51,9 @@ int run_adaptive_table(const std::vector<std::string>& files, const std::string&
   std::printf("%-22s %-9s %6s %12s %14s %6s %11s %13s %8s %14s %14s\n", "case", "mode", "levels", "final points", "final err_max", "rate",
               "effectivity", "eff. range", "time [s]", "uniform at N", "peer at N");
   int failures = 0;
+  // log(adaptive err_max / the other's err_max at the adaptive run's final points), per case
+  // with an exact solution: the summary lines after the table.
+  std::vector<double> vs_uniform, vs_peer;
   auto equal_points = [](const std::vector<std::pair<double, double>>& curve, double n) {
     bool extrapolated = false;
     const double v = io::loglog_at(curve, n, 4, &extrapolated);
@@ -109,6 +112,14 @@ int run_adaptive_table(const std::vector<std::string>& files, const std::string&
         const double n = static_cast<double>(last.points);
         const std::string uniform_at = m == 0 && !runs[1].levels.empty() ? equal_points(points_error(runs[1].levels), n) : "";
         const std::string peer_at = m == 0 && !peer.empty() ? equal_points(peer, n) : "";
+        if (m == 0 && last.exact && last.err_max > 0.0) {
+          auto ratio = [&](const std::vector<std::pair<double, double>>& other, std::vector<double>& into) {
+            const double v = io::loglog_at(other, n, 4, nullptr);
+            if (std::isfinite(v) && v > 0.0) into.push_back(std::log(last.err_max / v));
+          };
+          if (!runs[1].levels.empty()) ratio(points_error(runs[1].levels), vs_uniform);
+          if (!peer.empty()) ratio(peer, vs_peer);
+        }
         std::printf("%-22s %-9s %6zu %12zu %14.3e %6.2f %11s %13s %8.1f %14s %14s%s\n", c.name.c_str(), label.c_str(), run.levels.size(),
                     last.points, last.exact ? last.err_max : last.est_max, -io::loglog_slope(points_error(run.levels), 4), mean_s, range,
                     run.seconds, uniform_at.c_str(), peer_at.c_str(), run.failed ? "  FAILED" : "");
@@ -126,9 +137,25 @@ int run_adaptive_table(const std::vector<std::string>& files, const std::string&
       ++failures;
     }
   }
+  // Lower on K of M, within 2x on J, and the geometric mean of the ratios.
+  auto summary = [](const char* what, const std::vector<double>& logs) {
+    if (logs.empty()) return;
+    double sum = 0.0;
+    int lower = 0, within2 = 0;
+    for (double l : logs) {
+      sum += l;
+      lower += l < 0.0;
+      within2 += l <= std::log(2.0);
+    }
+    std::printf("against %s: adaptive err_max lower on %d of %zu cases, within 2x on %d; geometric mean of the ratio %.2f\n", what, lower,
+                logs.size(), within2, std::exp(sum / static_cast<double>(logs.size())));
+  };
+  summary("uniform", vs_uniform);
+  summary("the peer", vs_peer);
   std::printf(
       "(error ~ points^-rate over the last 4 levels; effectivity = est_max / err_max over the last 4 levels; at N: the run's "
-      "err_max at the adaptive run's final points, ~ extrapolated; runs and reports in %s/<case>/)\n",
+      "err_max at the adaptive run's final points, ~ extrapolated; against: the adaptive err_max over the other's at N, cases with "
+      "an exact solution; runs and reports in %s/<case>/)\n",
       root.c_str());
   return failures > 0 ? 3 : 0;
 }

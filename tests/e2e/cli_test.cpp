@@ -611,6 +611,22 @@ TEST(CliBench, AdaptiveCasesGetTheAdaptiveAgainstUniformTable) {
   EXPECT_EQ(modes, (std::set<std::string>{"adaptive", "uniform"})) << r.out;
   EXPECT_TRUE(std::filesystem::exists(dir / "out" / "lshape" / "report.html"));
   EXPECT_TRUE(std::filesystem::exists(dir / "out" / "lshape" / "uniform" / "convergence.csv"));
+  EXPECT_NE(r.out.find("against uniform: adaptive err_max lower on "), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("against the peer"), std::string::npos) << r.out;
+
+  // With a peer's tables: the summary counts the cases where mfp is lower and within 2x.
+  const std::string header =
+      "level,points,err_max,err_rms,est_max,effectivity,alpha_1.1,nc_mean,t_generate,t_solve,t_estimate,t_fit,t_total,est_rms\n";
+  std::filesystem::create_directories(dir / "weak" / "lshape");
+  test::write_file(dir / "weak" / "lshape" / "convergence.csv", header + "0,100,1,,,,,,,,,,,\n1,100000,0.5,,,,,,,,,,,\n");
+  const CliRun weak = run_mfp("bench " + path + " -o " + (dir / "out2").string() + " --peer " + (dir / "weak").string(), dir);
+  ASSERT_EQ(weak.code, 0) << weak.err;
+  EXPECT_NE(weak.out.find("against the peer: adaptive err_max lower on 1 of 1 cases, within 2x on 1;"), std::string::npos) << weak.out;
+  std::filesystem::create_directories(dir / "strong" / "lshape");
+  test::write_file(dir / "strong" / "lshape" / "convergence.csv", header + "0,100,1e-9,,,,,,,,,,,\n1,100000,1e-10,,,,,,,,,,,\n");
+  const CliRun strong = run_mfp("bench " + path + " -o " + (dir / "out3").string() + " --peer " + (dir / "strong").string(), dir);
+  ASSERT_EQ(strong.code, 0) << strong.err;
+  EXPECT_NE(strong.out.find("against the peer: adaptive err_max lower on 0 of 1 cases, within 2x on 0;"), std::string::npos) << strong.out;
 }
 
 // A case whose level 0 fails (the iterative solver gets one iteration): bench reports the
