@@ -33,8 +33,9 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", std::string("mfp ") + mfp::version());
   app.require_subcommand(1);
   app.fallthrough();  // global options (-v, -j) may follow the subcommand
-  bool verbose = false;
-  app.add_flag("-v,--verbose", verbose, "log progress to stderr");
+  bool verbose = false, quiet = false;
+  CLI::Option* verbose_flag = app.add_flag("-v,--verbose", verbose, "log progress to stderr");
+  app.add_flag("-q,--quiet", quiet, "print nothing but errors (no result lines on stdout, no progress line)")->excludes(verbose_flag);
   std::string case_path, out_dir;
 
   CLI::App* gen = app.add_subcommand("generate", "generate the point cloud of a case");
@@ -87,6 +88,14 @@ int main(int argc, char** argv) {
     return 2;
   }
   if (verbose) spdlog::set_level(spdlog::level::info);
+  if (quiet) {
+    // Every result line goes to stdout; errors and warnings go to stderr and stay.
+    if (std::freopen("/dev/null", "w", stdout) == nullptr) {
+      std::fprintf(stderr, "mfp: -q: cannot silence stdout\n");
+      return 1;
+    }
+    no_progress = true;
+  }
 
   try {
     if (threads > 0) omp_set_num_threads(threads);

@@ -654,6 +654,29 @@ TEST(CliAdapt, LevelLinesPrintErrMaxInScientificNotation) {
   EXPECT_TRUE(is_sci3(field_after(line, "err_max "))) << line;
 }
 
+// -q: nothing on stdout, the files all the same; errors still on stderr; not with -v.
+TEST(CliQuiet, PrintsNothingButErrors) {
+  const auto dir = test::temp_dir("cli-quiet");
+  const std::string path = test::write_file(dir / "lshape.yaml", small_lshape(2));
+  const CliRun loud = run_mfp("generate " + path + " -o " + (dir / "loud").string(), dir);
+  ASSERT_EQ(loud.code, 0) << loud.err;
+  EXPECT_FALSE(loud.out.empty());
+  const CliRun q = run_mfp("-q generate " + path + " -o " + (dir / "quiet").string(), dir);
+  EXPECT_EQ(q.code, 0) << q.err;
+  EXPECT_TRUE(q.out.empty()) << q.out;
+  EXPECT_TRUE(q.err.empty()) << q.err;
+  EXPECT_EQ(slurp(dir / "quiet" / "cloud.csv"), slurp(dir / "loud" / "cloud.csv"));
+  const CliRun a = run_mfp("adapt " + path + " -o " + (dir / "adapt").string() + " -q", dir);
+  EXPECT_EQ(a.code, 0) << a.err;
+  EXPECT_TRUE(a.out.empty()) << a.out;
+  EXPECT_TRUE(std::filesystem::exists(dir / "adapt" / "convergence.csv"));
+  const CliRun bad = run_mfp("-q check " + (dir / "nowhere.yaml").string(), dir);
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_TRUE(bad.out.empty()) << bad.out;
+  EXPECT_NE(bad.err.find("nowhere.yaml"), std::string::npos) << bad.err;
+  EXPECT_EQ(run_mfp("-q -v check " + path, dir).code, 2);
+}
+
 TEST(CliBench, PrintsTheTable2RowOfEveryCaseAndWritesTheirClouds) {
   const auto dir = test::temp_dir("cli-bench");
   const CliRun r = run_mfp("bench " + test::source_path("cases/paper/hemisphere.yaml") + " " +
