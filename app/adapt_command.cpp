@@ -117,8 +117,10 @@ RunOutcome adapt_run(const io::Case& c, const solver::Problem& problem, adapt::A
   out.stop_reason = result.stop_reason;
   out.failed = result.failed;
   out.seconds = clock.seconds();
-  // A resumed run that ran no new level (its first stopped at once) still gets its tables.
+  // A resumed run that ran no new level (its first stopped at once) still gets its tables;
+  // a run whose level 0 failed leaves no run record behind.
   if (!ran_a_level && !out.levels.empty()) write_tables();
+  if (out.levels.empty()) folder.forget_empty_run();
   return out;
 }
 

@@ -641,6 +641,23 @@ TEST(CliBench, ALevelZeroFailureIsReportedNotACrash) {
   EXPECT_NE(r.err.find("level 0 failed"), std::string::npos) << r.err;
 }
 
+// A run whose level 0 fails (exit 3) leaves no run record: the folder it created is gone,
+// and a folder that was there keeps only what it held.
+TEST(CliAdapt, ALevelZeroFailureLeavesNoRunRecord) {
+  const auto dir = test::temp_dir("cli-adapt-fail0");
+  const std::string path =
+      test::write_file(dir / "lshape.yaml", small_lshape(2) + "solver: {linear_solver: iterative, max_iterations: 1}\n");
+  const CliRun r = run_mfp("adapt " + path + " -o " + (dir / "new").string() + " --no-progress", dir);
+  EXPECT_EQ(r.code, 3) << r.err;
+  EXPECT_NE(r.err.find("level 0 failed"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "new")) << "the run left its folder";
+  std::filesystem::create_directories(dir / "old");
+  test::write_file(dir / "old" / "notes.txt", "mine\n");
+  EXPECT_EQ(run_mfp("adapt " + path + " -o " + (dir / "old").string() + " --no-progress", dir).code, 3);
+  EXPECT_FALSE(std::filesystem::exists(dir / "old" / "run.json"));
+  EXPECT_EQ(slurp(dir / "old" / "notes.txt"), "mine\n");
+}
+
 // The level lines print err_max as est_max is printed (%.3e); with std::to_string an error
 // below 5e-7 printed as 0.000000.
 TEST(CliAdapt, LevelLinesPrintErrMaxInScientificNotation) {

@@ -46,6 +46,7 @@ std::string RunFolder::fingerprint(const std::string& case_file) {
 RunFolder::RunFolder(fs::path dir, std::string case_file, std::string case_name, std::string mode)
     : dir_(std::move(dir)), case_file_(std::move(case_file)), case_name_(std::move(case_name)), mode_(std::move(mode)) {
   std::error_code ec;
+  created_ = !fs::exists(dir_, ec);
   fs::create_directories(dir_, ec);
   if (ec) throw InputError({dir_.string(), 0, 0, "--output"}, "cannot create the output folder: " + ec.message());
   lock_fd_ = ::open(dir_.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
@@ -117,6 +118,12 @@ void RunFolder::start(int first_level) {
   j["mode"] = mode_;
   run.add("run.json", j.dump(2) + "\n");
   run.commit();
+}
+
+void RunFolder::forget_empty_run() {
+  std::error_code ec;
+  fs::remove(dir_ / "run.json", ec);
+  if (created_ && fs::is_empty(dir_, ec)) fs::remove(dir_, ec);
 }
 
 void RunFolder::write_level(const adapt::LevelResult& r, const LevelRecord& record, const std::string& title, const NodeColumns& columns) {

@@ -42,6 +42,9 @@ class RunFolder {
   void write_level(const adapt::LevelResult& r, const LevelRecord& record, const std::string& title, const NodeColumns& columns);
   // convergence.csv and report.html of the given runs (this one first).
   void write_tables(const std::vector<LevelRecord>& levels, const std::vector<ReportRun>& report) const;
+  // A run that completed no level leaves nothing behind: its run.json is removed, and the
+  // folder too when this run created it and it is empty.
+  void forget_empty_run();
 
   // FNV-1a of the case file's bytes, as recorded in run.json.
   static std::string fingerprint(const std::string& case_file);
@@ -50,6 +53,7 @@ class RunFolder {
   std::filesystem::path dir_;
   std::string case_file_, case_name_, mode_;
   int lock_fd_ = -1;
+  bool created_ = false;  // the folder did not exist before this run
 };
 
 // convergence.csv read back (mfp compare): level, points, err_max, err_rms, est_max,
