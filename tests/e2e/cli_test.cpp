@@ -168,6 +168,10 @@ INSTANTIATE_TEST_SUITE_P(
                 "geometry.loops[0]", "intersects itself"},
         BadCase{"control-character-in-an-id", with_curves(kCurveAB, "    - [\"a\\x02c\"]\n"), 5, "geometry.loops[0][0]",
                 "no curve has the id 'a\\x02c'"},
+        BadCase{
+            "coordinates-beyond-1e150",
+            with_curves("    - {id: a, type: polyline, points: [[0,0],[1e200,0],[1e200,1e200],[0,1e200]], closed: true}\n", "    - [a]\n"),
+            3, "geometry.curves[0]", "coordinates beyond 1e150 in magnitude are not supported"},
         BadCase{"hole-outside",
                 with_curves(kCurveAB + "    - {id: h, type: circle, center: [3,3], radius: 0.2}\n", "    - [a]\n    - [h]\n"), 7,
                 "geometry.loops[1]", "outside"},

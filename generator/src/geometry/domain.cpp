@@ -112,9 +112,20 @@ class DomainBuilder {
       for (const auto& u : loop) mark_used(u);
     for (const auto& u : g.cracks) mark_used(u);
 
+    // Coordinates beyond 1e150 in magnitude overflow the squared distances (norms, metric
+    // lengths), which would make every length infinite.
+    constexpr double kLargest = 1e150;
     for (const auto& [ci, where] : used) {
       for (const auto& piece : g.curves[ci].pieces)
-        for (const Vec2& p : sample_piece(piece)) d.bounds_.extend(p);
+        for (const Vec2& p : sample_piece(piece)) {
+          if (!(std::abs(p.x()) <= kLargest && std::abs(p.y()) <= kLargest)) {
+            std::ostringstream msg;
+            msg << "curve '" << g.curves[ci].id << "' reaches (" << p.x() << ", " << p.y()
+                << "): coordinates beyond 1e150 in magnitude are not supported (squared distances overflow); scale the geometry";
+            throw InputError(g.curves[ci].where, msg.str());
+          }
+          d.bounds_.extend(p);
+        }
     }
     tol = d.tolerance();
     for (const auto& [ci, where] : used) {
