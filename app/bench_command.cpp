@@ -54,12 +54,15 @@ int run_adaptive_table(const std::vector<std::string>& files, const std::string&
   // log(adaptive err_max / the other's err_max at the adaptive run's final points), per case
   // with an exact solution: the summary lines after the table.
   std::vector<double> vs_uniform, vs_peer;
-  auto equal_points = [](const std::vector<std::pair<double, double>>& curve, double n) {
+  // The curve's error at n points, printed into `column` ("~" when extrapolated, "-" when
+  // unknown); returned for the summary.
+  auto equal_points = [](const std::vector<std::pair<double, double>>& curve, double n, std::string& column) {
     bool extrapolated = false;
     const double v = io::loglog_at(curve, n, 4, &extrapolated);
     char buf[32] = "-";
     if (std::isfinite(v)) std::snprintf(buf, sizeof buf, "%s%.3e", extrapolated ? "~" : "", v);
-    return std::string(buf);
+    column = buf;
+    return v;
   };
   for (const std::string& f : files) {
     try {
@@ -110,16 +113,13 @@ int run_adaptive_table(const std::vector<std::string>& files, const std::string&
           std::snprintf(mean_s, sizeof mean_s, "%.2f", mean);
         }
         const double n = static_cast<double>(last.points);
-        const std::string uniform_at = m == 0 && !runs[1].levels.empty() ? equal_points(points_error(runs[1].levels), n) : "";
-        const std::string peer_at = m == 0 && !peer.empty() ? equal_points(peer, n) : "";
-        if (m == 0 && last.exact && last.err_max > 0.0) {
-          auto ratio = [&](const std::vector<std::pair<double, double>>& other, std::vector<double>& into) {
-            const double v = io::loglog_at(other, n, 4, nullptr);
-            if (std::isfinite(v) && v > 0.0) into.push_back(std::log(last.err_max / v));
-          };
-          if (!runs[1].levels.empty()) ratio(points_error(runs[1].levels), vs_uniform);
-          if (!peer.empty()) ratio(peer, vs_peer);
-        }
+        std::string uniform_at, peer_at;
+        auto compare = [&](const std::vector<std::pair<double, double>>& other, std::string& column, std::vector<double>& logs) {
+          const double v = equal_points(other, n, column);
+          if (last.exact && last.err_max > 0.0 && std::isfinite(v) && v > 0.0) logs.push_back(std::log(last.err_max / v));
+        };
+        if (m == 0 && !runs[1].levels.empty()) compare(points_error(runs[1].levels), uniform_at, vs_uniform);
+        if (m == 0 && !peer.empty()) compare(peer, peer_at, vs_peer);
         std::printf("%-22s %-9s %6zu %12zu %14.3e %6.2f %11s %13s %8.1f %14s %14s%s\n", c.name.c_str(), label.c_str(), run.levels.size(),
                     last.points, last.exact ? last.err_max : last.est_max, -io::loglog_slope(points_error(run.levels), 4), mean_s, range,
                     run.seconds, uniform_at.c_str(), peer_at.c_str(), run.failed ? "  FAILED" : "");

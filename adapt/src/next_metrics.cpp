@@ -72,19 +72,22 @@ NextMetrics next_metrics(const core::PointCloud& cloud, const std::vector<double
   MFP_CHECK(!by_defect || defect.size() == n,
             "next_metrics: the defect has " + std::to_string(defect.size()) + " values for " + std::to_string(n) + " nodes");
   // 1. Directional errors along the stencil edges (the shape, and with size model the size);
-  // an isotropic metric sized by the defect needs only the stencils' neighbours.
+  // an isotropic metric sized by the defect needs only the stencils' neighbours, which the
+  // defect's mean and the gradation use in either case.
   std::vector<std::vector<std::pair<int, double>>> edges;
+  std::vector<std::vector<int>> neighbours(n);
   const bool needs_model = !by_defect || o.anisotropic;
   if (needs_model) {
     edges = o.metric_order_resolved() == 3
                 ? cubic_directional_errors(cloud, stencils, recover_cubic_forms(cloud, stencils, values), o.anisotropic)
                 : directional_errors(cloud, stencils, recover_hessians(cloud, stencils, values), o.anisotropic);
+    for (std::size_t i = 0; i < n; ++i)
+      for (const auto& [j, t] : edges[i]) neighbours[i].push_back(j);
   } else {
-    edges.resize(n);
 #pragma omp parallel for schedule(dynamic, 256)
     for (std::size_t i = 0; i < n; ++i) {
       const std::vector<int> st = stencils.build(static_cast<int>(i), 12);
-      for (std::size_t k = 1; k < st.size(); ++k) edges[i].emplace_back(st[k], 1.0);
+      neighbours[i].assign(st.begin() + 1, st.end());
     }
   }
   out.seconds_recovery = clock.seconds();
@@ -123,9 +126,6 @@ NextMetrics next_metrics(const core::PointCloud& cloud, const std::vector<double
   for (double& a : area) a *= domain_area / area_sum;
   const double target = o.growth * static_cast<double>(n);
   if (by_defect) {
-    std::vector<std::vector<int>> neighbours(n);
-    for (std::size_t i = 0; i < n; ++i)
-      for (const auto& [j, t] : edges[i]) neighbours[i].push_back(j);
     const std::vector<double> density = defect_densities(cloud, defect, neighbours);
     for (std::size_t i = 0; i < n; ++i) fitted[i] = shape_of(fitted[i], o.max_anisotropy).scaled(density[i]);
     out.metrics = lp_normalize(fitted, area, target, std::numeric_limits<double>::infinity(), 2);
@@ -135,21 +135,21 @@ NextMetrics next_metrics(const core::PointCloud& cloud, const std::vector<double
   // 5. Clipping (and no spacing more than max_refinement times finer than now: a singularity's
   // defect asks for ever finer spacing, and a jump of scales in one level leaves lopsided
   // stencils where the fine cloud meets the coarse one); 6. gradation along the stencil
-  // edges. Both add points (or remove them), so
-  // the scale is corrected until the count is within 10% of the target (at most 8 passes).
+  // edges. Both add points (or remove them), so the scale is corrected until the count is
+  // within 10% of the target (at most 8 passes).
   std::vector<std::pair<int, int>> pairs;
   for (std::size_t i = 0; i < n; ++i)
-    for (const auto& [j, t] : edges[i])
+    for (int j : neighbours[i])
       if (static_cast<std::size_t>(j) > i) pairs.emplace_back(static_cast<int>(i), j);
   const std::vector<core::Metric2> normalised = out.metrics;
   double factor = 1.0;
-  const double cap = o.max_refinement * o.max_refinement;
+  // Spacing at most max_refinement times finer: density sqrt(det M) at most its square times now.
+  const double density_cap = o.max_refinement * o.max_refinement;
   for (int pass = 0; pass < 8; ++pass) {
     for (std::size_t i = 0; i < n; ++i) {
       out.metrics[i] = clip(normalised[i].scaled(factor), h_min, h_max, o.max_anisotropy);
-      // At most max_refinement times finer than the node's spacing now (density cap^2).
       const double now = std::sqrt(cloud.metric[i].det()), next = std::sqrt(out.metrics[i].det());
-      if (next > cap * now) out.metrics[i] = out.metrics[i].scaled(cap * now / next);
+      if (next > density_cap * now) out.metrics[i] = out.metrics[i].scaled(density_cap * now / next);
     }
     gradate(cloud.uv, out.metrics, pairs, o.gradation);
     double count = 0.0;
