@@ -8,6 +8,7 @@
 #include "mfp/io/plot.hpp"
 #include "mfp/io/run_folder.hpp"
 #include "mfp/io/writers.hpp"
+#include "mfp/solver/processes.hpp"
 
 #include <spdlog/spdlog.h>
 #include <nlohmann/json.hpp>
@@ -82,6 +83,9 @@ RunOutcome adapt_run(const io::Case& c, const solver::Problem& problem, adapt::A
       std::printf("%s: resuming after level %d (%s)\n", label.c_str(), last.level, dir.string().c_str());
     }
   }
+  // Across processes every one has read the folder (the same levels) before rank 0 starts
+  // rewriting it.
+  solver::any_process(false);
   folder.start(in.first_level);
 
   Progress progress(flags.progress, label, options.levels);
@@ -152,6 +156,7 @@ int run_adapt(const std::string& path, const std::string& out_dir, const AdaptFl
   const io::Case c = io::read_case(path);
   if (c.surface()) throw InputError(c.ref("adapt"), "mfp adapt works on flat domains; surface models take mfp generate");
   if (!c.problem) throw InputError(c.ref("problem"), "mfp adapt needs a problem section (see docs/case-files.md)");
+  check_processes(c);
   const fs::path dir = out_dir.empty() ? c.output_dir : out_dir;
   const bool baseline = flags.baseline || c.adapt_baseline;
   if (baseline && c.adapt.mode == adapt::Mode::Uniform)

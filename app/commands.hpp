@@ -25,6 +25,10 @@ Generated generate_and_write(const io::Case& c, const std::string& dir);
 // entries in name order.
 std::vector<std::string> case_files(const std::vector<std::string>& paths);
 
+// Refuses (core::InputError at solver.linear_solver) a choice that cannot run across this
+// run's processes: Eigen's iterative solver under mpirun -np K > 1.
+void check_processes(const io::Case& c);
+
 int run_check(const std::string& path);
 int run_generate(const std::string& path, const std::string& out_dir);
 int run_solve(const std::string& path, const std::string& out_dir);

@@ -3,6 +3,7 @@
 
 #include "mfp/core/error.hpp"
 #include "mfp/io/writers.hpp"
+#include "mfp/solver/processes.hpp"
 #include "mfp/solver/solver.hpp"
 
 #include <spdlog/spdlog.h>
@@ -25,6 +26,13 @@ void log_generator_options(const io::Case& c) {
 
 }  // namespace
 
+void check_processes(const io::Case& c) {
+  const int ranks = solver::processes().size;
+  if (ranks > 1 && c.solver.linear_solver == solver::LinearSolverKind::Iterative)
+    throw InputError(c.ref("solver.linear_solver"), "iterative (Eigen's BiCGSTAB) runs in one process, and this run has " +
+                                                        std::to_string(ranks) + "; use petsc, direct or auto under mpirun");
+}
+
 int run_check(const std::string& path) {
   const io::Case c = io::read_case(path);
   const double ideal = io::ideal_count(c);
@@ -42,14 +50,14 @@ int run_check(const std::string& path) {
 int run_solve(const std::string& path, const std::string& out_dir) {
   const io::Case c = io::read_case(path);
   if (!c.problem) throw InputError(c.ref("problem"), "mfp solve needs a problem section (see docs/case-files.md)");
+  check_processes(c);
   return io::located(c, [&] {
     log_generator_options(c);
     const io::GeneratedCase g = io::generate(c);
     const generator::GeneratedCloud& result = g.result;
     std::printf("%s\n", result.summary.brief_report().c_str());
     const solver::Problem problem = io::make_problem(c);
-    spdlog::info("solver: stencil_size {}, basis {}, linear_solver {}", c.solver.stencil_size, solver::basis_name(c.solver.basis),
-                 static_cast<int>(c.solver.linear_solver));
+    spdlog::info("solver: stencil_size {}, basis {}", c.solver.stencil_size, solver::basis_name(c.solver.basis));
     const solver::Solution sol = solver::solve(result.cloud, problem, c.solver);
     std::printf("%s\n", sol.summary.brief_report().c_str());
     if (!sol.summary.converged) {

@@ -9,6 +9,8 @@
 #include "commands.hpp"
 
 #include "mfp/core/error.hpp"
+#include "mfp/io/writers.hpp"
+#include "mfp/solver/processes.hpp"
 #include "mfp/version.hpp"
 
 #include <spdlog/sinks/stdout_color_sinks.h>
@@ -24,6 +26,10 @@
 using mfp::core::InputError;
 
 int main(int argc, char** argv) {
+  // Under mpirun every process runs the same command on the same, replicated cloud; only
+  // rank 0 prints results and writes files (docs/solver.md, "Runs across processes").
+  mfp::solver::start_processes();
+  const int rank = mfp::solver::processes().rank;
   auto logger = spdlog::stderr_color_mt("mfp");
   spdlog::set_default_logger(logger);
   spdlog::set_pattern("%^%l%$: %v");
@@ -88,6 +94,11 @@ int main(int argc, char** argv) {
     return 2;
   }
   if (verbose) spdlog::set_level(spdlog::level::info);
+  if (rank > 0) {
+    mfp::io::set_process_writes(false);
+    quiet = true;
+    spdlog::set_level(spdlog::level::err);
+  }
   if (quiet) {
     // Every result line goes to stdout; errors and warnings go to stderr and stay.
     if (std::freopen("/dev/null", "w", stdout) == nullptr) {
@@ -108,7 +119,7 @@ int main(int argc, char** argv) {
     if (*check) return mfp::app::run_check(case_path);
     if (*bench) return mfp::app::run_bench(bench_paths, out_dir, peer_dir);
   } catch (const InputError& e) {
-    std::fprintf(stderr, "mfp: %s\n", e.what());
+    if (rank == 0) std::fprintf(stderr, "mfp: %s\n", e.what());  // every process refuses the same input
     return 2;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "mfp: internal error: %s\n", mfp::core::printable(e.what()).c_str());

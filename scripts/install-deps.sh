@@ -12,6 +12,7 @@ packages=(
   libyaml-cpp-dev libmuparser-dev libnanoflann-dev libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libceres-dev libsuitesparse-dev nlohmann-json3-dev
+  petsc-dev openmpi-bin
 )
 for group in "$@"; do
   case "$group" in

@@ -50,6 +50,7 @@ mfp_test(e2e_test LINKS mfp_io mfp_solver mfp_generator mfp_core SOURCES
   e2e/cli_test.cpp
   e2e/reliability_test.cpp
   e2e/benchmarks_test.cpp
+  e2e/mpi_test.cpp
   e2e/robustness_test.cpp
   e2e/solver_test.cpp
   e2e/surface_cases_test.cpp)

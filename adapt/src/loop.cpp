@@ -3,6 +3,7 @@
 #include "mfp/adapt/next_metrics.hpp"
 #include "mfp/core/error.hpp"
 #include "mfp/core/timer.hpp"
+#include "mfp/solver/processes.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -151,7 +152,7 @@ AdaptResult run_adaptive(const AdaptInputs& in, const std::function<void(const L
     if (o.time_limit > 0.0 && level > in.first_level) {
       // The next level costs about its point ratio times the last one.
       const double predicted = last_seconds * (o.mode == Mode::Uniform ? 4.0 : o.growth);
-      if (run_clock.seconds() + predicted > o.time_limit) {
+      if (solver::any_process(run_clock.seconds() + predicted > o.time_limit)) {
         result.stop_reason = "time limit (" + std::to_string(std::llround(run_clock.seconds())) +
                              " s so far, the next level would take about " + std::to_string(std::llround(predicted)) +
                              " s more; adapt.time_limit = " + std::to_string(std::llround(o.time_limit)) + " s)";

@@ -1,12 +1,13 @@
 #include "mfp/solver/solver.hpp"
 
 #include "mfp/core/error.hpp"
+#include "mfp/solver/processes.hpp"
 #include "mfp/solver/shape_functions.hpp"
 #include "mfp/solver/stencil.hpp"
 
-#include <Eigen/IterativeLinearSolvers>
+#include "linear_solver.hpp"
+
 #include <Eigen/Sparse>
-#include <Eigen/UmfPackSupport>
 
 #include <algorithm>
 #include <cmath>
@@ -45,10 +46,11 @@ ErrorNorms error_norms(const std::vector<double>& uh, const std::vector<double>&
 }
 
 std::string SolveSummary::brief_report() const {
-  char buf[320];
-  std::snprintf(buf, sizeof buf, "solve: %zu nodes, stencils %d-%d (mean %.1f, %zu enlarged), %s %s, residual %.1e%s in %.2f s", nodes,
+  char buf[400];
+  std::snprintf(buf, sizeof buf, "solve: %zu nodes, stencils %d-%d (mean %.1f, %zu enlarged), %s %s, residual %.1e%s in %.2f s%s", nodes,
                 stencil_min, stencil_max, stencil_mean, stencils_enlarged, linear_solver.c_str(), converged ? "converged" : "FAILED",
-                residual, iterations > 0 ? (", " + std::to_string(iterations) + " iterations").c_str() : "", times.total());
+                residual, iterations > 0 ? (", " + std::to_string(iterations) + " iterations").c_str() : "", times.total(),
+                ranks > 1 ? (" on " + std::to_string(ranks) + " processes").c_str() : "");
   return buf;
 }
 
@@ -224,6 +226,8 @@ struct System {
   std::vector<char> fixed;   // Dirichlet rows (u_i = g_i)
   std::vector<char> failed;  // rows whose stencil stayed rank deficient (left empty)
   int n_nodes = 0, n_unknowns = 0;
+  // The rows this process assembled (all of them in one process; the others are empty).
+  detail::Partition part;
   NodeData data;  // the problem at the nodes, for a second assembly on the same cloud
 };
 
@@ -264,6 +268,21 @@ class Assembly {
       }
     }
     n_unknowns = n_nodes + static_cast<int>(ghost_pos.size());
+    // Across K processes, process k assembles the rows of nodes [k n / K, (k + 1) n / K) and
+    // of their ghosts.
+    const Processes procs = processes();
+    part.rank = procs.rank;
+    part.size = procs.size;
+    first = static_cast<int>(static_cast<long long>(n_nodes) * procs.rank / procs.size);
+    last = static_cast<int>(static_cast<long long>(n_nodes) * (procs.rank + 1) / procs.size);
+    if (procs.size > 1) {
+      part.rank_of.assign(n_unknowns, 0);
+      for (int k = 0; k < procs.size; ++k)
+        for (int i = static_cast<int>(static_cast<long long>(n_nodes) * k / procs.size);
+             i < static_cast<int>(static_cast<long long>(n_nodes) * (k + 1) / procs.size); ++i)
+          part.rank_of[i] = k;
+      for (std::size_t g = 0; g < ghost_owner.size(); ++g) part.rank_of[n_nodes + g] = part.rank_of[ghost_owner[g]];
+    }
     // Coefficients at a ghost are those of its boundary node.
     auto extend = [&](const std::vector<double>& v) {
       std::vector<double> out_v(v);
@@ -280,7 +299,7 @@ class Assembly {
     builder.emplace(cloud);
     stencils.assign(n_nodes, {});
 #pragma omp parallel for schedule(dynamic, 256)
-    for (int i = 0; i < n_nodes; ++i) stencils[i] = stencil_of(i, options.stencil_size, cloud.metric[i]);
+    for (int i = first; i < last; ++i) stencils[i] = stencil_of(i, options.stencil_size, cloud.metric[i]);
     s.times.add("stencils", clock.seconds());
   }
 
@@ -291,20 +310,20 @@ class Assembly {
     enlarged.assign(n_nodes, 0);
     repaired.assign(n_nodes, 0);
 #pragma omp parallel for schedule(dynamic, 256)
-    for (int i = 0; i < n_nodes; ++i) choose_weights_at(i);
+    for (int i = first; i < last; ++i) choose_weights_at(i);
     s.times.add("shape_functions", clock.seconds());
   }
 
   // The stencils' statistics into the summary. False, with summary.message set, when some
   // stayed rank deficient, unless tolerate_failed (their rows are then left empty).
   bool check_stencils(bool tolerate_failed) {
-    s.stencil_min = n_nodes > 0 ? 1 << 30 : 0;
-    int first_failed = -1;
+    long long smallest = n_nodes > 0 ? 1 << 30 : 0, largest = 0, first_failed = n_nodes;
     double size_sum = 0.0;
-    for (int i = 0; i < n_nodes; ++i) {
+    std::size_t failed = 0;
+    for (int i = first; i < last; ++i) {
       const int size = static_cast<int>(stencils[i].size());
-      s.stencil_min = std::min(s.stencil_min, size);
-      s.stencil_max = std::max(s.stencil_max, size);
+      smallest = std::min<long long>(smallest, size);
+      largest = std::max<long long>(largest, size);
       size_sum += size;
       s.stencils_enlarged += enlarged[i];
       s.stencils_reweighted += repaired[i] == 1;
@@ -312,10 +331,23 @@ class Assembly {
       if (weights[i].full_rank) {
         s.max_condition = std::max(s.max_condition, weights[i].condition);
       } else {
-        if (s.stencils_failed == 0) first_failed = i;
-        ++s.stencils_failed;
+        if (failed == 0) first_failed = i;
+        ++failed;
       }
     }
+    // Over every process's rows (each process then reaches the same verdict).
+    s.stencil_min = static_cast<int>(detail::min_across(smallest));
+    s.stencil_max = static_cast<int>(-detail::min_across(-largest));
+    std::vector<double> sums{size_sum, double(s.stencils_enlarged), double(s.stencils_reweighted), double(s.stencils_nonpositive),
+                             double(failed)};
+    detail::sum_across(sums);
+    size_sum = sums[0];
+    s.stencils_enlarged = static_cast<std::size_t>(sums[1]);
+    s.stencils_reweighted = static_cast<std::size_t>(sums[2]);
+    s.stencils_nonpositive = static_cast<std::size_t>(sums[3]);
+    s.stencils_failed = static_cast<std::size_t>(sums[4]);
+    s.max_condition = detail::max_across(s.max_condition);
+    first_failed = detail::min_across(first_failed);
     s.stencil_mean = n_nodes > 0 ? size_sum / n_nodes : 0.0;
     if (s.stencils_failed > 0 && !tolerate_failed) {
       s.message = std::to_string(s.stencils_failed) + " stencils are rank deficient even after enlargement (the first" +
@@ -332,6 +364,7 @@ class Assembly {
     Stopwatch clock;
     sys.n_nodes = n_nodes;
     sys.n_unknowns = n_unknowns;
+    sys.part = part;
     sys.fixed.assign(n_unknowns, 0);
     sys.failed.assign(n_unknowns, 0);
     sys.scale = Eigen::VectorXd::Ones(n_unknowns);
@@ -352,7 +385,7 @@ class Assembly {
       sys.scale(row) = scale;
     };
 #pragma omp parallel for schedule(dynamic, 256)
-    for (int i = 0; i < n_nodes; ++i) {
+    for (int i = first; i < last; ++i) {
       if (!weights[i].full_rank) {
         // Only with tolerate_failed: the row (and its ghost's) stays empty.
         sys.failed[i] = 1;
@@ -412,18 +445,26 @@ class Assembly {
         store(ghost_of[i], st, coef, d.g[i]);
       }
     }
-    for (int i = 0; i < n_nodes; ++i)
-      if (needs_missing_source[i])
-        throw InputError(problem.source_where,
-                         "the source is not finite at a Dirichlet node next to" + at(cloud, static_cast<std::size_t>(i)) +
-                             ", whose streamline stabilisation needs its gradient; give a source that is finite on the boundary");
+    long long missing = n_nodes;
+    for (int i = first; i < last && missing == n_nodes; ++i)
+      if (needs_missing_source[i]) missing = i;
+    missing = detail::min_across(missing);
+    if (missing < n_nodes)
+      throw InputError(problem.source_where,
+                       "the source is not finite at a Dirichlet node next to" + at(cloud, static_cast<std::size_t>(missing)) +
+                           ", whose streamline stabilisation needs its gradient; give a source that is finite on the boundary");
+    // Rows of nodes outside this process's block stay empty.
+    for (int r = 0; r < n_unknowns; ++r)
+      if (!part.owns(r)) rhs(r) = 0.0;
     std::vector<Eigen::Triplet<double>> triplets;
     for (int r = 0; r < n_unknowns; ++r)
       for (const auto& [j, v] : rows[r]) triplets.emplace_back(r, j, v);
-    for (int i = 0; i < n_nodes; ++i) {
+    for (int i = first; i < last; ++i) {
       s.stabilized_nodes += stabilized[i];
       s.max_peclet = std::max(s.max_peclet, peclet[i]);
     }
+    s.stabilized_nodes = static_cast<std::size_t>(detail::sum_across(static_cast<long long>(s.stabilized_nodes)));
+    s.max_peclet = detail::max_across(s.max_peclet);
     rows.clear();
     rows.shrink_to_fit();
     Eigen::SparseMatrix<double>& A = sys.A;
@@ -433,7 +474,7 @@ class Assembly {
     triplets.shrink_to_fit();
     A.makeCompressed();
     sys.rhs = std::move(rhs);
-    s.nonzeros = static_cast<std::size_t>(A.nonZeros());
+    s.nonzeros = static_cast<std::size_t>(detail::sum_across(static_cast<long long>(A.nonZeros())));
     s.ghost_nodes = ghost_pos.size();
     s.times.add("assembly", clock.seconds());
   }
@@ -544,6 +585,8 @@ class Assembly {
   std::vector<Vec2> ghost_pos;
   std::vector<int> ghost_owner;
   int n_unknowns = 0;
+  detail::Partition part;
+  int first = 0, last = 0;           // the block of nodes whose rows this process assembles
   std::vector<double> k_all, f_all;  // k and f at nodes and ghosts
   std::optional<StencilBuilder> builder;
   std::vector<std::vector<int>> stencils;
@@ -574,76 +617,14 @@ bool assemble(const core::PointCloud& cloud, const Problem& problem, const Solve
   return true;
 }
 
-// The factorised system: UMFPACK's LU, or BiCGSTAB with its ILUT preconditioner; built once,
-// then used for any number of right-hand sides.
-class LinearSolver {
- public:
-  bool factorize(const System& sys, const SolverOptions& options, SolveSummary& s) {
-    Stopwatch clock;
-    direct_ = options.linear_solver == LinearSolverKind::Direct ||
-              (options.linear_solver == LinearSolverKind::Auto && static_cast<std::size_t>(sys.n_nodes) <= options.direct_limit);
-    A_ = &sys.A;
-    if (direct_) {
-      s.linear_solver = "direct (UMFPACK)";
-      lu_ = std::make_unique<Eigen::UmfPackLU<Eigen::SparseMatrix<double>>>();
-      lu_->compute(sys.A);
-      if (lu_->info() != Eigen::Success) s.message = "the system matrix is singular (UMFPACK could not factorise it)";
-    } else {
-      s.linear_solver = "BiCGSTAB + ILUT";
-      Ar_ = sys.A;
-      it_ = std::make_unique<Iterative>();
-      it_->preconditioner().setDroptol(options.ilut_drop);
-      it_->preconditioner().setFillfactor(options.ilut_fill);
-      it_->setTolerance(options.tolerance);
-      it_->setMaxIterations(options.max_iterations);
-      it_->compute(Ar_);
-      if (it_->info() != Eigen::Success) s.message = "the ILUT preconditioner failed (the system matrix may be singular)";
-    }
-    s.times.add("factorize", clock.seconds());
-    return s.message.empty();
-  }
-
-  // Solves A x = b; false (with summary.message) when the solve fails or its residual is large.
-  bool solve(const Eigen::VectorXd& b, Eigen::VectorXd& x, SolveSummary& s) {
-    Stopwatch clock;
-    std::string message;
-    if (direct_) {
-      x = lu_->solve(b);
-      if (lu_->info() != Eigen::Success) message = "UMFPACK could not solve the system";
-    } else {
-      x = it_->solve(b);
-      s.iterations += static_cast<int>(it_->iterations());
-      if (it_->info() != Eigen::Success)
-        message = "BiCGSTAB did not converge in " + std::to_string(it_->iterations()) + " iterations (estimated error " +
-                  std::to_string(it_->error()) + ")";
-    }
-    if (x.size() == b.size() && x.allFinite()) {
-      const double bnorm = b.norm();
-      s.residual = std::max(s.residual, (*A_ * x - b).norm() / (bnorm > 0.0 ? bnorm : 1.0));
-      if (message.empty() && !(s.residual < 1e-6)) message = "the solution's residual " + std::to_string(s.residual) + " is too large";
-    } else if (message.empty()) {
-      message = "the linear solve produced no finite solution";
-    }
-    s.times.add("solve", clock.seconds());
-    if (!message.empty() && s.message.empty()) s.message = message;
-    return message.empty();
-  }
-
- private:
-  using Iterative = Eigen::BiCGSTAB<Eigen::SparseMatrix<double, Eigen::RowMajor>, Eigen::IncompleteLUT<double>>;
-  bool direct_ = true;
-  const Eigen::SparseMatrix<double>* A_ = nullptr;
-  Eigen::SparseMatrix<double, Eigen::RowMajor> Ar_;
-  std::unique_ptr<Eigen::UmfPackLU<Eigen::SparseMatrix<double>>> lu_;
-  std::unique_ptr<Iterative> it_;
-};
-
 // Assembles, factorises and solves; x holds every unknown (nodes, then ghosts).
 bool solve_system(const core::PointCloud& cloud, const Problem& problem, const SolverOptions& options, SolveSummary& s, System& sys,
-                  LinearSolver& linear, Eigen::VectorXd& x) {
+                  std::unique_ptr<detail::LinearSolver>& linear, Eigen::VectorXd& x) {
+  s.ranks = processes().size;
   if (!assemble(cloud, problem, options, s, sys, false)) return false;
-  if (!linear.factorize(sys, options, s)) return false;
-  return linear.solve(sys.rhs, x, s);
+  linear = detail::make_linear_solver(options, static_cast<std::size_t>(sys.n_unknowns), sys.part.size);
+  if (!linear->factorize(sys.A, sys.part, options, s)) return false;
+  return linear->solve(sys.rhs, x, s);
 }
 
 std::vector<double> node_values(const Eigen::VectorXd& x, std::size_t n) {
@@ -658,7 +639,7 @@ std::vector<double> node_values(const Eigen::VectorXd& x, std::size_t n) {
 Solution solve(const core::PointCloud& cloud, const Problem& problem, const SolverOptions& options) {
   Solution out;
   System sys;
-  LinearSolver linear;
+  std::unique_ptr<detail::LinearSolver> linear;
   Eigen::VectorXd x;
   out.summary.converged = solve_system(cloud, problem, options, out.summary, sys, linear, x);
   out.u = node_values(x, cloud.size());
@@ -669,7 +650,7 @@ EstimatedSolution solve_and_estimate(const core::PointCloud& cloud, const Proble
                                      const SolverOptions& higher) {
   EstimatedSolution out;
   System sys;
-  LinearSolver linear;
+  std::unique_ptr<detail::LinearSolver> linear;
   Eigen::VectorXd x;
   SolveSummary& s = out.solution.summary;
   s.converged = solve_system(cloud, problem, options, s, sys, linear, x);
@@ -690,16 +671,24 @@ EstimatedSolution solve_and_estimate(const core::PointCloud& cloud, const Proble
   MFP_CHECK(sys3.n_unknowns == sys.n_unknowns, "the higher-order system has other unknowns");
   const Eigen::VectorXd defect = sys3.rhs - sys3.A * x;
   Eigen::VectorXd b = Eigen::VectorXd::Zero(sys.n_unknowns);
-  out.defect.assign(cloud.size(), std::numeric_limits<double>::quiet_NaN());
+  // Each process has the defect of its own rows; every process gets all of them (NaN where
+  // the PDE is not collocated: the owner's NaN survives the sum of the others' zeros).
+  out.defect.assign(cloud.size(), 0.0);
   for (int r = 0; r < sys.n_unknowns; ++r) {
-    if (sys.fixed[r] || sys3.failed[r]) continue;
+    if (!sys.part.owns(r)) continue;
+    if (sys.fixed[r] || sys3.failed[r]) {
+      if (r < sys.n_nodes) out.defect[r] = std::numeric_limits<double>::quiet_NaN();
+      continue;
+    }
     b(r) = defect(r) / sys3.scale(r) * sys.scale(r);
     if (r < sys.n_nodes) out.defect[r] = defect(r) / sys3.scale(r);
   }
-  out.rows_skipped = static_cast<std::size_t>(std::count(sys3.failed.begin(), sys3.failed.end(), 1));
+  detail::sum_across(out.defect);
+  out.rows_skipped =
+      static_cast<std::size_t>(detail::sum_across(static_cast<long long>(std::count(sys3.failed.begin(), sys3.failed.end(), 1))));
   Eigen::VectorXd e;
   SolveSummary se;
-  if (!linear.solve(b, e, se)) {
+  if (!linear->solve(b, e, se)) {
     out.message = "the defect-correction solve failed: " + se.message;
     return out;
   }

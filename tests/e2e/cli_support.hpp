@@ -25,9 +25,10 @@ struct CliRun {
   std::string out, err;
 };
 
-inline CliRun run_mfp(const std::string& args, const std::filesystem::path& dir) {
+// `launcher`: a command that starts mfp (mpirun -np 2), or "" to run it directly.
+inline CliRun run_mfp(const std::string& args, const std::filesystem::path& dir, const std::string& launcher = "") {
   const std::string out_file = (dir / "stdout.txt").string(), err_file = (dir / "stderr.txt").string();
-  const std::string cmd = std::string(MFP_BINARY) + " " + args + " >" + out_file + " 2>" + err_file;
+  const std::string cmd = (launcher.empty() ? "" : launcher + " ") + MFP_BINARY + " " + args + " >" + out_file + " 2>" + err_file;
   const int status = std::system(cmd.c_str());
   CliRun r;
   r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;

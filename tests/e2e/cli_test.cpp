@@ -1,6 +1,7 @@
 // The mfp command line: good runs write the documented files; every bad input gets one
 // line on stderr naming the file, line and key, exit code 2, and no output.
 #include "cli_support.hpp"
+#include "mfp/solver/options.hpp"
 #include "mfp/version.hpp"
 #include "support.hpp"
 
@@ -16,6 +17,7 @@
 #include <sstream>
 
 namespace mfp {
+using solver::kPetscBuilt;
 using test::CliRun;
 using test::csv_rows;
 using test::run_mfp;
@@ -369,7 +371,15 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"unknown-basis", solve_case(kGoodProblem, "solver: {basis: quintic}\n"), 15, "solver.basis",
                 "unknown basis 'quintic'; one of quadratic, cubic, quartic"},
         BadCase{"quartic-basis-on-a-small-stencil", solve_case(kGoodProblem, "solver: {basis: quartic}\n"), 15, "solver.stencil_size",
-                "must be in [17, 60] for this basis"}),
+                "must be in [17, 60] for this basis"},
+        BadCase{"unknown-linear-solver", solve_case(kGoodProblem, "solver: {linear_solver: cg}\n"), 15, "solver.linear_solver",
+                "one of auto, direct, iterative, petsc"},
+        // PETSc reads its options when the solver is set up: an option it refuses is bad input too.
+        kPetscBuilt ? BadCase{"petsc-option-refused",
+                              solve_case(kGoodProblem, "solver: {linear_solver: petsc, petsc_options: \"-ksp_type nonsense\"}\n"), 15,
+                              "solver.petsc_options", "PETSc refuses the options '-ksp_type nonsense'"}
+                    : BadCase{"petsc-not-built", solve_case(kGoodProblem, "solver: {linear_solver: petsc}\n"), 15, "solver.linear_solver",
+                              "built without PETSc"}),
     bad_case_name);
 
 class CliAdaptBadInput : public ::testing::TestWithParam<BadCase> {};

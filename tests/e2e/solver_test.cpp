@@ -162,6 +162,67 @@ TEST(SolverLinear, IterativeSolverAgreesWithDirect) {
   EXPECT_LT(diff, 1e-7);
 }
 
+// PETSc (BiCGSTAB + BoomerAMG by default) gives the direct solution within its tolerance, on
+// a Poisson problem with holes and on a convection-dominated (non-symmetric) one.
+std::string with_solver(std::string t, const std::string& solver_map) {
+  t.replace(t.find("\noutput:"), 8, "\nsolver: " + solver_map + "\noutput:");
+  return t;
+}
+
+TEST(SolverPetsc, AgreesWithTheDirectSolverOnPoissonAndConvectionDiffusion) {
+  if (!solver::kPetscBuilt) GTEST_SKIP() << "built without PETSc";
+  for (const char* file : {"cases/solver/poisson-holes.yaml", "cases/solver/convection-layer.yaml"}) {
+    const std::string t = slurp(test::source_path(file));
+    const SolveRun direct = run_text(t, "petsc-direct");
+    const SolveRun petsc = run_text(with_solver(t, "{linear_solver: petsc}"), "petsc");
+    ASSERT_TRUE(petsc.summary.converged) << file << ": " << petsc.summary.message;
+    EXPECT_EQ(petsc.summary.linear_solver, "PETSc bcgs + hypre boomeramg");
+    EXPECT_GT(petsc.summary.iterations, 0);
+    EXPECT_LT(petsc.summary.residual, 1e-9);
+    double diff = 0, scale = 0;
+    for (std::size_t i = 0; i < direct.uh.size(); ++i) {
+      diff = std::max(diff, std::abs(direct.uh[i] - petsc.uh[i]));
+      scale = std::max(scale, std::abs(direct.uh[i]));
+    }
+    EXPECT_LT(diff, 1e-7 * scale) << file;
+  }
+}
+
+// The multigrid's iteration count does not grow with the system: 16x the nodes, at most
+// twice the iterations (bench/solver_bench measures 1e4 to 1e6).
+TEST(SolverPetsc, IterationsStayBoundedAsTheCloudGrows) {
+  if (!solver::kPetscBuilt) GTEST_SKIP() << "built without PETSc";
+  std::string t = slurp(test::source_path("cases/solver/poisson-square.yaml"));
+  t.replace(t.find("linear_solver: auto"), 19, "linear_solver: petsc");
+  const SolveRun coarse = run_text(t, "petsc-coarse");
+  t.replace(t.find("h: 0.02"), 7, "h: 0.005");
+  const SolveRun fine = run_text(t, "petsc-fine");
+  ASSERT_TRUE(coarse.summary.converged && fine.summary.converged);
+  EXPECT_GT(fine.nodes, 15 * coarse.nodes);
+  EXPECT_LE(fine.summary.iterations, 2 * coarse.summary.iterations) << coarse.summary.iterations << " -> " << fine.summary.iterations;
+  EXPECT_LT(fine.errors.max_abs, coarse.errors.max_abs / 10.0);
+}
+
+// The case's petsc_options are PETSc's own, and the PETSC_OPTIONS environment variable
+// overrides them.
+TEST(SolverPetsc, TakesTheCasesOptionsAndThenTheEnvironments) {
+  if (!solver::kPetscBuilt) GTEST_SKIP() << "built without PETSc";
+  const std::string t = with_solver(slurp(test::source_path("cases/solver/poisson-holes.yaml")),
+                                    "{linear_solver: petsc, petsc_options: \"-ksp_type gmres -pc_type jacobi\"}");
+  const SolveRun given = run_text(t, "petsc-options");
+  ASSERT_TRUE(given.summary.converged) << given.summary.message;
+  EXPECT_EQ(given.summary.linear_solver, "PETSc gmres + jacobi");
+  ::setenv("PETSC_OPTIONS", "-ksp_type fgmres", 1);
+  const SolveRun env = run_text(t, "petsc-env");
+  ::unsetenv("PETSC_OPTIONS");
+  ASSERT_TRUE(env.summary.converged) << env.summary.message;
+  EXPECT_EQ(env.summary.linear_solver, "PETSc fgmres + jacobi");
+  // Neither leaks into the next solve.
+  const SolveRun plain =
+      run_text(with_solver(slurp(test::source_path("cases/solver/poisson-holes.yaml")), "{linear_solver: petsc}"), "petsc-plain");
+  EXPECT_EQ(plain.summary.linear_solver, "PETSc bcgs + hypre boomeramg");
+}
+
 TEST(SolverLinear, NonConvergenceIsReportedNotSilent) {
   std::string t = slurp(test::source_path("cases/solver/poisson-holes.yaml"));
   t.replace(t.find("output:"), 7, "solver: {linear_solver: iterative, max_iterations: 1}\noutput:");

@@ -348,7 +348,7 @@ class CaseReader {
   void read_solver(const YAML::Node& g) {
     yaml_.expect_map(g, "solver",
                      {"stencil_size", "basis", "linear_solver", "stabilization", "max_condition", "tolerance", "max_iterations",
-                      "direct_limit", "crosswind", "ilut_drop", "ilut_fill", "weight_width"});
+                      "direct_limit", "crosswind", "ilut_drop", "ilut_fill", "weight_width", "petsc_options"});
     note(g, "solver");
     solver::SolverOptions& o = case_.solver;
     auto choice = [&](const char* k, std::initializer_list<const char*> names) -> int {
@@ -365,7 +365,9 @@ class CaseReader {
     };
     if (g["basis"]) o.basis = static_cast<solver::Basis>(choice("basis", {"quadratic", "cubic", "quartic"}));
     if (g["linear_solver"])
-      o.linear_solver = static_cast<solver::LinearSolverKind>(choice("linear_solver", {"auto", "direct", "iterative"}));
+      o.linear_solver = static_cast<solver::LinearSolverKind>(choice("linear_solver", {"auto", "direct", "iterative", "petsc"}));
+    if (g["petsc_options"]) o.petsc_options = yaml_.string(g["petsc_options"], "solver.petsc_options");
+    o.petsc_options_where = yaml_.ref(g["petsc_options"] ? g["petsc_options"] : g, "solver.petsc_options");
     if (g["stabilization"])
       o.stabilization = choice("stabilization", {"fic", "none"}) == 0 ? solver::Stabilization::Fic : solver::Stabilization::None;
     if (g["stencil_size"]) o.stencil_size = yaml_.small_integer(g["stencil_size"], "solver.stencil_size");

@@ -37,6 +37,10 @@ LevelRecord level_record(const adapt::LevelResult& r, bool exact) {
   o.anisotropic_nodes = r.anisotropic_nodes;
   o.max_stretch = r.max_stretch;
   o.has_next = !r.next.empty();
+  o.linear_solver = r.solve.linear_solver;
+  o.iterations = r.solve.iterations;
+  o.residual = r.solve.residual;
+  o.ranks = r.solve.ranks;
   return o;
 }
 
@@ -68,6 +72,7 @@ nlohmann::json to_json(const LevelRecord& r) {
               {"seconds", r.fit_seconds},
               {"ran", r.fit_ran}};
   j["next_metric"] = {{"written", r.has_next}, {"anisotropic_nodes", r.anisotropic_nodes}, {"max_stretch", r.max_stretch}};
+  j["solve"] = {{"linear_solver", r.linear_solver}, {"iterations", r.iterations}, {"residual", r.residual}, {"ranks", r.ranks}};
   return j;
 }
 
@@ -104,6 +109,13 @@ LevelRecord level_record_from_json(const nlohmann::json& j) {
   r.has_next = n.at("written").get<bool>();
   r.anisotropic_nodes = n.at("anisotropic_nodes").get<std::size_t>();
   r.max_stretch = n.at("max_stretch").get<double>();
+  if (j.contains("solve")) {  // absent in the records of earlier versions
+    const auto& s = j.at("solve");
+    r.linear_solver = s.value("linear_solver", "");
+    r.iterations = s.value("iterations", 0);
+    r.residual = s.value("residual", 0.0);
+    r.ranks = s.value("ranks", 1);
+  }
   return r;
 }
 

@@ -45,6 +45,7 @@ std::string RunFolder::fingerprint(const std::string& case_file) {
 
 RunFolder::RunFolder(fs::path dir, std::string case_file, std::string case_name, std::string mode)
     : dir_(std::move(dir)), case_file_(std::move(case_file)), case_name_(std::move(case_name)), mode_(std::move(mode)) {
+  if (!process_writes()) return;
   std::error_code ec;
   created_ = !fs::exists(dir_, ec);
   fs::create_directories(dir_, ec);
@@ -102,6 +103,7 @@ std::shared_ptr<const core::MetricField> RunFolder::next_background(const LevelR
 }
 
 void RunFolder::start(int first_level) {
+  if (!process_writes()) return;
   std::error_code ec;
   for (const auto& e : fs::directory_iterator(dir_, ec)) {
     const std::string name = e.path().filename().string();
@@ -121,6 +123,7 @@ void RunFolder::start(int first_level) {
 }
 
 void RunFolder::forget_empty_run() {
+  if (!process_writes()) return;
   std::error_code ec;
   fs::remove(dir_ / "run.json", ec);
   if (created_ && fs::is_empty(dir_, ec)) fs::remove(dir_, ec);

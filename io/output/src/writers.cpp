@@ -14,6 +14,13 @@ namespace mfp::io {
 
 namespace fs = std::filesystem;
 
+namespace {
+bool g_process_writes = true;
+}  // namespace
+
+void set_process_writes(bool writes) { g_process_writes = writes; }
+bool process_writes() { return g_process_writes; }
+
 OutputSet::OutputSet(fs::path dir) : dir_(std::move(dir)) {}
 
 OutputSet::~OutputSet() {
@@ -23,6 +30,7 @@ OutputSet::~OutputSet() {
 }
 
 void OutputSet::add(const std::string& name, const std::string& content) {
+  if (!g_process_writes) return;
   std::error_code ec;
   fs::create_directories(dir_, ec);
   if (ec) throw core::InputError({dir_.string(), 0, 0, "output.dir"}, "cannot create the output folder: " + ec.message());
@@ -263,6 +271,7 @@ nlohmann::json solve_summary_json(const solver::SolveSummary& s, const solver::E
   nlohmann::json j;
   j["nodes"] = s.nodes;
   j["threads"] = s.threads;
+  j["ranks"] = s.ranks;
   j["stencils"] = {{"min", s.stencil_min},
                    {"max", s.stencil_max},
                    {"mean", s.stencil_mean},

@@ -99,5 +99,26 @@ TEST(LevelJson, RecordsWhetherTheFitRanAndReadsItBack) {
   EXPECT_EQ(adapt_report_html("c", {run}).find("1.250e+01"), std::string::npos);
 }
 
+// level.json records the level's linear solve (solver, iterations, residual, processes) and
+// reads it back; a record of an earlier version without it reads as one process.
+TEST(LevelJson, RecordsTheLinearSolveAndItsProcesses) {
+  LevelRecord r;
+  r.points = 10;
+  r.linear_solver = "PETSc bcgs + hypre boomeramg";
+  r.iterations = 7;
+  r.residual = 3e-11;
+  r.ranks = 2;
+  nlohmann::json j = to_json(r);
+  EXPECT_EQ(j.at("solve").at("ranks").get<int>(), 2);
+  const LevelRecord back = level_record_from_json(j);
+  EXPECT_EQ(back.linear_solver, r.linear_solver);
+  EXPECT_EQ(back.iterations, 7);
+  EXPECT_EQ(back.residual, 3e-11);
+  EXPECT_EQ(back.ranks, 2);
+  j.erase("solve");
+  EXPECT_EQ(level_record_from_json(j).ranks, 1);
+  EXPECT_EQ(level_record_from_json(j).linear_solver, "");
+}
+
 }  // namespace
 }  // namespace mfp::io

@@ -2,6 +2,8 @@
 // so that a case reader can fill and check them without linking the solver.
 #pragma once
 
+#include "mfp/core/error.hpp"
+
 #include <cstddef>
 #include <sstream>
 #include <string>
@@ -13,16 +15,33 @@ enum class Basis { Quadratic, Cubic, Quartic };
 constexpr int basis_degree(Basis b) { return b == Basis::Quadratic ? 2 : b == Basis::Cubic ? 3 : 4; }
 constexpr int basis_size(Basis b) { return (basis_degree(b) + 1) * (basis_degree(b) + 2) / 2; }
 constexpr const char* basis_name(Basis b) { return b == Basis::Quadratic ? "quadratic" : b == Basis::Cubic ? "cubic" : "quartic"; }
-enum class LinearSolverKind { Auto, Direct, Iterative };
+// Auto: Direct up to direct_limit unknowns, then Petsc (Iterative when built without PETSc).
+// Direct: UMFPACK (in one process; across processes PETSc's LU through MUMPS). Iterative:
+// Eigen's BiCGSTAB + ILUT, one process only. Petsc: a PETSc Krylov solver, by default
+// BiCGSTAB preconditioned by hypre's BoomerAMG, configured further by petsc_options and
+// the PETSC_OPTIONS environment variable.
+enum class LinearSolverKind { Auto, Direct, Iterative, Petsc };
 enum class Stabilization { Fic, None };
+
+// Whether this mfp is built with PETSc (CMake option MFP_PETSC; set for every module that
+// links the solver's types).
+#ifdef MFP_HAVE_PETSC
+inline constexpr bool kPetscBuilt = true;
+#else
+inline constexpr bool kPetscBuilt = false;
+#endif
 
 struct SolverOptions {
   // Nodes per stencil (the node itself included); at least basis size + 2.
   int stencil_size = 12;  // in [8, 60]
   Basis basis = Basis::Quadratic;
   LinearSolverKind linear_solver = LinearSolverKind::Auto;
-  // Auto picks the direct solver up to this many unknowns, the iterative one above.
+  // Auto picks the direct solver up to this many unknowns, PETSc (or the iterative one) above.
   std::size_t direct_limit = 250'000;
+  // PETSc's own options ("-ksp_type gmres -pc_type gamg"), applied after mfp's defaults;
+  // the PETSC_OPTIONS environment variable is applied after these, so it wins.
+  std::string petsc_options;
+  core::SourceRef petsc_options_where;  // where they were given, for PETSc's refusal of them
   Stabilization stabilization = Stabilization::Fic;
   // Crosswind diffusion, as a fraction of the streamline one (FIC only).
   double crosswind = 0.25;  // in [0, 1]
@@ -32,7 +51,7 @@ struct SolverOptions {
   // Width of the WLS weight (c / dm, shape_functions.hpp). 0: for each PDE row, the width of
   // 0.15, 0.3 and 0.5 with a positive -Laplace centre and the smallest Taylor-remainder bound.
   double weight_width = 0.0;  // 0 or in (0, 1]
-  // Iterative solver: relative residual and iteration cap.
+  // Iterative solvers (Eigen's and PETSc's): relative residual and iteration cap.
   double tolerance = 1e-10;
   int max_iterations = 5000;
   // ILUT preconditioner: drop tolerance and fill factor.
@@ -55,6 +74,9 @@ inline std::string SolverOptions::validate() const {
   else if (max_iterations < 1) out << "max_iterations = " << max_iterations << " must be >= 1";
   else if (!(ilut_drop >= 0.0)) out << "ilut_drop = " << ilut_drop << " must be >= 0";
   else if (ilut_fill < 1) out << "ilut_fill = " << ilut_fill << " must be >= 1";
+  else if (linear_solver == LinearSolverKind::Petsc && !kPetscBuilt)
+    out << "linear_solver = petsc: this mfp is built without PETSc (configure with -DMFP_PETSC=ON, petsc-dev installed)";
+  else if (!petsc_options.empty() && !kPetscBuilt) out << "petsc_options need PETSc, and this mfp is built without it";
   return out.str();
 }
 

@@ -1,8 +1,9 @@
 // solve(): the finite point method on a point cloud. Point collocation of the PDE at
 // interior nodes and of the boundary conditions at boundary nodes, with derivatives from
 // fixed weighted least-squares shape functions (shape_functions.hpp) on metric stencils
-// (stencil.hpp); assembly in parallel over nodes (OpenMP) into an Eigen sparse matrix; a
-// direct (UMFPACK) or preconditioned Krylov (BiCGSTAB + ILUT) solve.
+// (stencil.hpp); assembly in parallel over nodes (OpenMP) into an Eigen sparse matrix, each
+// process its block of rows (processes.hpp); a direct (UMFPACK) solve, or PETSc's Krylov
+// solvers with algebraic multigrid (or Eigen's BiCGSTAB + ILUT in a build without PETSc).
 #pragma once
 
 #include "mfp/core/point_cloud.hpp"
@@ -44,6 +45,7 @@ struct SolveSummary {
   std::string message;     // why the solve failed, when it did
   core::PhaseTimes times;  // stencils, shape_functions, assembly, solve
   int threads = 1;
+  int ranks = 1;  // processes that assembled and solved (mpirun -np K)
 
   std::string brief_report() const;
 };

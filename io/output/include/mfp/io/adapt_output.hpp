@@ -30,6 +30,12 @@ struct LevelRecord {
   std::size_t anisotropic_nodes = 0;  // next-level metrics with h1/h2 >= 10
   double max_stretch = 1.0;           // largest h1/h2 of the next-level metrics
   bool has_next = false;              // background.csv holds the next level's metrics
+  // The level's linear solve: the solver, its iterations (0 for a direct one), the true
+  // relative residual, and the processes that ran it (mpirun -np K).
+  std::string linear_solver;
+  int iterations = 0;
+  double residual = 0.0;
+  int ranks = 1;
 };
 
 LevelRecord level_record(const adapt::LevelResult& r, bool exact);

@@ -17,6 +17,11 @@
 
 namespace mfp::io {
 
+// Whether this process writes files (default true). In a run across K processes only rank 0
+// writes: on the others OutputSet and RunFolder do everything but touch the disk.
+void set_process_writes(bool writes);
+bool process_writes();
+
 class OutputSet {
  public:
   explicit OutputSet(std::filesystem::path dir);

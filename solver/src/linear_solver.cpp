@@ -1,0 +1,110 @@
+#include "linear_solver.hpp"
+
+#include "mfp/core/error.hpp"
+#include "mfp/core/timer.hpp"
+#include "mfp/solver/processes.hpp"
+
+#include <Eigen/IterativeLinearSolvers>
+#include <Eigen/UmfPackSupport>
+
+#include <string>
+
+namespace mfp::solver::detail {
+
+namespace {
+
+using core::Stopwatch;
+
+// The end of a solve: the true relative residual ||A x - b|| / ||b|| into s.residual (the
+// largest so far), the time, and the first failure (the solver's `message`, else a
+// non-finite solution or a residual above 1e-6) into s.message. True when there is none.
+bool finish(std::string message, const Eigen::SparseMatrix<double>& A, const Eigen::VectorXd& b, const Eigen::VectorXd& x,
+            const Stopwatch& clock, SolveSummary& s) {
+  if (x.size() != b.size() || !x.allFinite()) {
+    if (message.empty()) message = "the linear solve produced no finite solution";
+  } else {
+    const double bnorm = b.norm();
+    s.residual = std::max(s.residual, (A * x - b).norm() / (bnorm > 0.0 ? bnorm : 1.0));
+    if (message.empty() && !(s.residual < 1e-6)) message = "the solution's residual " + std::to_string(s.residual) + " is too large";
+  }
+  s.times.add("solve", clock.seconds());
+  if (!message.empty() && s.message.empty()) s.message = message;
+  return message.empty();
+}
+
+// UMFPACK's LU (SuiteSparse, through Eigen).
+class UmfpackSolver final : public LinearSolver {
+ public:
+  bool factorize(const Eigen::SparseMatrix<double>& A, const Partition&, const SolverOptions&, SolveSummary& s) override {
+    Stopwatch clock;
+    s.linear_solver = "direct (UMFPACK)";
+    A_ = &A;
+    lu_.compute(A);
+    if (lu_.info() != Eigen::Success) s.message = "the system matrix is singular (UMFPACK could not factorise it)";
+    s.times.add("factorize", clock.seconds());
+    return s.message.empty();
+  }
+  bool solve(const Eigen::VectorXd& b, Eigen::VectorXd& x, SolveSummary& s) override {
+    Stopwatch clock;
+    x = lu_.solve(b);
+    return finish(lu_.info() != Eigen::Success ? "UMFPACK could not solve the system" : "", *A_, b, x, clock, s);
+  }
+
+ private:
+  const Eigen::SparseMatrix<double>* A_ = nullptr;
+  Eigen::UmfPackLU<Eigen::SparseMatrix<double>> lu_;
+};
+
+// Eigen's BiCGSTAB with an ILUT preconditioner.
+class EigenIterativeSolver final : public LinearSolver {
+ public:
+  bool factorize(const Eigen::SparseMatrix<double>& A, const Partition&, const SolverOptions& options, SolveSummary& s) override {
+    Stopwatch clock;
+    s.linear_solver = "BiCGSTAB + ILUT";
+    A_ = &A;
+    Ar_ = A;
+    it_.preconditioner().setDroptol(options.ilut_drop);
+    it_.preconditioner().setFillfactor(options.ilut_fill);
+    it_.setTolerance(options.tolerance);
+    it_.setMaxIterations(options.max_iterations);
+    it_.compute(Ar_);
+    if (it_.info() != Eigen::Success) s.message = "the ILUT preconditioner failed (the system matrix may be singular)";
+    s.times.add("factorize", clock.seconds());
+    return s.message.empty();
+  }
+  bool solve(const Eigen::VectorXd& b, Eigen::VectorXd& x, SolveSummary& s) override {
+    Stopwatch clock;
+    x = it_.solve(b);
+    s.iterations += static_cast<int>(it_.iterations());
+    std::string message;
+    if (it_.info() != Eigen::Success)
+      message = "BiCGSTAB did not converge in " + std::to_string(it_.iterations()) + " iterations (estimated error " +
+                std::to_string(it_.error()) + ")";
+    return finish(message, *A_, b, x, clock, s);
+  }
+
+ private:
+  const Eigen::SparseMatrix<double>* A_ = nullptr;
+  Eigen::SparseMatrix<double, Eigen::RowMajor> Ar_;
+  Eigen::BiCGSTAB<Eigen::SparseMatrix<double, Eigen::RowMajor>, Eigen::IncompleteLUT<double>> it_;
+};
+
+}  // namespace
+
+std::unique_ptr<LinearSolver> make_linear_solver(const SolverOptions& options, std::size_t unknowns, int processes) {
+  LinearSolverKind kind = options.linear_solver;
+  if (kind == LinearSolverKind::Auto) {
+    if (unknowns <= options.direct_limit)
+      kind = LinearSolverKind::Direct;
+    else
+      kind = kPetscBuilt ? LinearSolverKind::Petsc : LinearSolverKind::Iterative;
+  }
+  MFP_CHECK(processes == 1 || kind != LinearSolverKind::Iterative, "Eigen's iterative solver runs in one process only");
+  if (kind == LinearSolverKind::Iterative) return std::make_unique<EigenIterativeSolver>();
+  if (kind == LinearSolverKind::Direct && processes == 1) return std::make_unique<UmfpackSolver>();
+  std::unique_ptr<LinearSolver> petsc = make_petsc_solver(kind == LinearSolverKind::Direct);
+  MFP_CHECK(petsc != nullptr, "this mfp is built without PETSc");
+  return petsc;
+}
+
+}  // namespace mfp::solver::detail
