@@ -38,6 +38,7 @@ add_subdirectory(solver)
 add_subdirectory(adapt)
 add_subdirectory(io)
 add_subdirectory(app)
+include(cmake/Install.cmake)
 
 if(MFP_BUILD_TESTS)
   enable_testing()

@@ -10,6 +10,7 @@ add_library(mfp_core
   src/timer.cpp)
 # <mfp/version.hpp>: mfp::version() from the project's version.
 configure_file(version/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/include/mfp/version.hpp @ONLY)
-target_include_directories(mfp_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include ${CMAKE_CURRENT_BINARY_DIR}/include)
+target_include_directories(mfp_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                                       $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>)
 target_link_libraries(mfp_core PUBLIC Eigen3::Eigen PRIVATE nanoflann::nanoflann)
 mfp_set_warnings(mfp_core)

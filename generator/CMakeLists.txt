@@ -12,7 +12,7 @@ add_library(mfp_generator
   src/connectivity.cpp
   src/generator.cpp
   src/surface_model.cpp)
-target_include_directories(mfp_generator PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+target_include_directories(mfp_generator PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                                          PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(mfp_generator PUBLIC mfp_core)
 mfp_set_warnings(mfp_generator)

@@ -94,10 +94,8 @@ class EigenIterativeSolver final : public LinearSolver {
 std::unique_ptr<LinearSolver> make_linear_solver(const SolverOptions& options, std::size_t unknowns, int processes) {
   LinearSolverKind kind = options.linear_solver;
   if (kind == LinearSolverKind::Auto) {
-    if (unknowns <= options.direct_limit)
-      kind = LinearSolverKind::Direct;
-    else
-      kind = kPetscBuilt ? LinearSolverKind::Petsc : LinearSolverKind::Iterative;
+    if (unknowns <= options.direct_limit) kind = LinearSolverKind::Direct;
+    else kind = kPetscBuilt ? LinearSolverKind::Petsc : LinearSolverKind::Iterative;
   }
   MFP_CHECK(processes == 1 || kind != LinearSolverKind::Iterative, "Eigen's iterative solver runs in one process only");
   if (kind == LinearSolverKind::Iterative) return std::make_unique<EigenIterativeSolver>();

@@ -228,8 +228,8 @@ class PetscSolver final : public LinearSolver {
     PetscCall(KSPGetIterationNumber(ksp_, &its));
     if (!direct_) s.iterations += static_cast<int>(its);
     if (reason < 0)
-      message = std::string("PETSc's solver did not converge (") + KSPConvergedReasons[reason] + ") in " + std::to_string(its) +
-                " iterations";
+      message =
+          std::string("PETSc's solver did not converge (") + KSPConvergedReasons[reason] + ") in " + std::to_string(its) + " iterations";
     // The true relative residual, over every process's rows.
     PetscReal bnorm = 0.0, rnorm = 0.0;
     PetscCall(VecDuplicate(pb, &pr));
