@@ -10,6 +10,14 @@ option(MFP_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(MFP_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(MFP_FUZZ "Build the libFuzzer targets of fuzz/ (clang; scripts/fuzz.sh)" OFF)
 option(MFP_PETSC "Build with PETSc (solver.linear_solver: petsc, runs across MPI processes)" ON)
+option(MFP_PYTHON "Build the Python module (pybind11, numpy) into build/python" ON)
+if(MFP_SANITIZE OR MFP_FUZZ)
+  # A sanitized module cannot load into an unsanitized Python interpreter.
+  set(MFP_PYTHON OFF)
+endif()
+if(MFP_PYTHON)
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)  # the static libraries go into the module
+endif()
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -18,6 +26,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 include(cmake/Warnings.cmake)
 include(cmake/Sanitizers.cmake)
+include(GNUInstallDirs)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(spdlog REQUIRED)
@@ -38,6 +47,9 @@ add_subdirectory(solver)
 add_subdirectory(adapt)
 add_subdirectory(io)
 add_subdirectory(app)
+if(MFP_PYTHON)
+  add_subdirectory(python)
+endif()
 include(cmake/Install.cmake)
 
 if(MFP_BUILD_TESTS)

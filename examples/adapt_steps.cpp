@@ -38,8 +38,8 @@ int main() {
   dirichlet.value = [&](const Vec2& p, const Vec2&) { return exact(p); };
   problem.conditions = {dirichlet};
 
-  const adp::AdaptOptions options;  // the defaults of mfp adapt
-  sol::SolverOptions solver;        // quadratic basis, 12-node stencils
+  const adp::AdaptOptions options;     // the defaults of mfp adapt
+  sol::SolverOptions solver;           // quadratic basis, 12-node stencils
   sol::SolverOptions higher = solver;  // the estimate's operator L3 (as run_adaptive sets it)
   higher.basis = options.estimate_operator_basis();
   higher.stencil_size = options.estimate_operator_stencil();

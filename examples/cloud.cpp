@@ -21,7 +21,7 @@ class AroundTheHole final : public mfp::core::MetricField {
  public:
   Metric2 at(const Vec2& p) const override {
     const Vec2 r = p - Vec2(0.5, 0.5);
-    const double d = std::max(r.norm() - 0.15, 0.0);           // distance from the hole
+    const double d = std::max(r.norm() - 0.15, 0.0);       // distance from the hole
     const double across = std::min(0.01 + 0.1 * d, 0.04);  // radial spacing
     const double along = std::min(3.0 * across, 0.04);     // along circles around the hole
     return Metric2::from_spacing(along, across, std::atan2(r.y(), r.x()) + M_PI / 2);

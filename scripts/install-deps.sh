@@ -13,6 +13,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libceres-dev libsuitesparse-dev nlohmann-json3-dev
   petsc-dev openmpi-bin
+  python3-dev pybind11-dev python3-numpy python3-pytest
 )
 for group in "$@"; do
   case "$group" in

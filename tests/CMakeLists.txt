@@ -63,3 +63,10 @@ mfp_test(adapt_test LINKS mfp_adapt SOURCES
   unit/adapt/metric_ops_test.cpp
   unit/adapt/estimate_test.cpp
   unit/adapt/next_metrics_test.cpp)
+
+# The Python module (python/), by pytest with Debian's python3.
+if(MFP_PYTHON)
+  add_test(NAME python.pytest COMMAND ${MFP_PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  set_tests_properties(python.pytest PROPERTIES TIMEOUT 600 ENVIRONMENT
+                       "PYTHONPATH=${PROJECT_BINARY_DIR}/python;MFP_BINARY=$<TARGET_FILE:mfp>;MFP_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+endif()

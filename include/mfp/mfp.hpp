@@ -22,8 +22,8 @@
 #include "mfp/solver/solver.hpp"
 
 #include "mfp/adapt/estimate.hpp"
-#include "mfp/adapt/next_metrics.hpp"
 #include "mfp/adapt/loop.hpp"
+#include "mfp/adapt/next_metrics.hpp"
 #include "mfp/adapt/options.hpp"
 
 #include "mfp/io/case.hpp"

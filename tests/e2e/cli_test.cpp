@@ -504,6 +504,12 @@ TEST(CliAdapt, SmallAdaptiveRunWritesLevelsAndAFallingConvergenceTable) {
       // The adaptive levels but the last carry the next level's metrics.
       EXPECT_EQ(std::filesystem::exists(d / "background.csv"), run == dir / "out" && level < 3) << d;
     }
+  // levels.pvd: every level's cloud.vtu, in order, for ParaView.
+  const std::string pvd = slurp(dir / "out" / "levels.pvd");
+  for (int level = 0; level < 4; ++level)
+    EXPECT_NE(pvd.find("timestep=\"" + std::to_string(level) + "\" part=\"0\" file=\"level-0" + std::to_string(level) + "/cloud.vtu\""),
+              std::string::npos)
+        << pvd;
   std::string header;
   const auto rows = csv_rows(dir / "out" / "convergence.csv", &header);
   const std::string documented =

@@ -141,6 +141,10 @@ void RunFolder::write_tables(const std::vector<LevelRecord>& levels, const std::
   OutputSet table(dir_);
   table.add("convergence.csv", convergence_csv(levels));
   table.add("report.html", adapt_report_html(case_name_, report));
+  // The levels as a time series for ParaView (the level number as its time).
+  std::vector<std::pair<double, std::string>> series;
+  for (const LevelRecord& r : levels) series.emplace_back(r.level, level_folder(r.level) + "/cloud.vtu");
+  table.add("levels.pvd", pvd_series(series));
   table.commit();
 }
 

@@ -3,8 +3,10 @@
 #include "mfp/core/error.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <charconv>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
@@ -96,43 +98,106 @@ std::string cloud_csv(const core::PointCloud& c, const generator::NodeQuality& q
   return out;
 }
 
-std::string cloud_vtu(const core::PointCloud& c, const generator::NodeQuality& q, const NodeColumns& extra) {
-  std::ostringstream out;
-  const std::size_t n = c.size();
-  out << "<?xml version=\"1.0\"?>\n"
-      << "<VTKFile type=\"UnstructuredGrid\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
-      << "<UnstructuredGrid>\n<Piece NumberOfPoints=\"" << n << "\" NumberOfCells=\"" << n << "\">\n"
-      << "<Points>\n<DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"ascii\">\n";
-  for (std::size_t i = 0; i < n; ++i)
-    out << format_double(c.xyz[i].x()) << ' ' << format_double(c.xyz[i].y()) << ' ' << format_double(c.xyz[i].z()) << '\n';
-  out << "</DataArray>\n</Points>\n<Cells>\n<DataArray type=\"Int64\" Name=\"connectivity\" format=\"ascii\">\n";
-  for (std::size_t i = 0; i < n; ++i) out << i << '\n';
-  out << "</DataArray>\n<DataArray type=\"Int64\" Name=\"offsets\" format=\"ascii\">\n";
-  for (std::size_t i = 0; i < n; ++i) out << i + 1 << '\n';
-  out << "</DataArray>\n<DataArray type=\"UInt8\" Name=\"types\" format=\"ascii\">\n";
-  for (std::size_t i = 0; i < n; ++i) out << "1\n";  // VTK_VERTEX
-  out << "</DataArray>\n</Cells>\n<PointData Scalars=\"alpha\">\n"
-      << "<DataArray type=\"Int32\" Name=\"kind\" format=\"ascii\">\n";
-  for (std::size_t i = 0; i < n; ++i) out << static_cast<int>(c.kind[i]) << '\n';
-  out << "</DataArray>\n<DataArray type=\"Float64\" Name=\"metric\" NumberOfComponents=\"3\" format=\"ascii\">\n";
-  for (std::size_t i = 0; i < n; ++i)
-    out << format_double(c.metric[i].a()) << ' ' << format_double(c.metric[i].b()) << ' ' << format_double(c.metric[i].c()) << '\n';
-  out << "</DataArray>\n<DataArray type=\"Float64\" Name=\"alpha\" format=\"ascii\">\n";
-  for (std::size_t i = 0; i < n; ++i) out << format_double(q.alpha[i]) << '\n';
-  out << "</DataArray>\n<DataArray type=\"Int32\" Name=\"NC\" format=\"ascii\">\n";
-  for (std::size_t i = 0; i < n; ++i) out << q.nc[i] << '\n';
-  out << "</DataArray>\n";
+namespace {
+
+// A VTK XML file's data arrays in raw appended form: each array's XML element names its
+// offset into the appended block, which holds, per array, its byte count (UInt64) and its
+// little-endian values.
+class AppendedArrays {
+ public:
+  template <typename T>
+  void add(std::ostringstream& xml, const char* type, const std::string& name, int components, const std::vector<T>& values) {
+    xml << "<DataArray type=\"" << type << "\" Name=\"" << name << "\" NumberOfComponents=\"" << components
+        << "\" format=\"appended\" offset=\"" << data_.size() << "\"/>\n";
+    const std::uint64_t bytes = values.size() * sizeof(T);
+    append(&bytes, sizeof bytes);
+    append(values.data(), bytes);
+  }
+  const std::string& data() const { return data_; }
+
+ private:
+  void append(const void* p, std::size_t n) { data_.append(static_cast<const char*>(p), n); }
+  std::string data_;
+};
+
+}  // namespace
+
+std::string cloud_vtu(const core::PointCloud& c, const generator::NodeQuality& q, const NodeColumns& extra,
+                      const std::vector<core::BoundarySegment>& boundary) {
+  static_assert(std::endian::native == std::endian::little, "the VTU writer writes the machine's bytes as little-endian");
+  const std::size_t n = c.size(), lines = boundary.size();
+  std::ostringstream xml;
+  AppendedArrays arrays;
+  xml << "<?xml version=\"1.0\"?>\n"
+      << "<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\"LittleEndian\" header_type=\"UInt64\">\n"
+      << "<UnstructuredGrid>\n<Piece NumberOfPoints=\"" << n << "\" NumberOfCells=\"" << n + lines << "\">\n<Points>\n";
+  std::vector<double> xyz;
+  xyz.reserve(3 * n);
+  for (const auto& p : c.xyz) xyz.insert(xyz.end(), {p.x(), p.y(), p.z()});
+  arrays.add(xml, "Float64", "Points", 3, xyz);
+  // Cells: a vertex per node, then a line per boundary segment (so that the boundary, holes
+  // and cracks included, shows as curves).
+  std::vector<std::int64_t> connectivity, offsets;
+  std::vector<std::uint8_t> types;
+  for (std::size_t i = 0; i < n; ++i) {
+    connectivity.push_back(static_cast<std::int64_t>(i));
+    offsets.push_back(static_cast<std::int64_t>(connectivity.size()));
+    types.push_back(1);  // VTK_VERTEX
+  }
+  for (const core::BoundarySegment& sgm : boundary) {
+    connectivity.insert(connectivity.end(), {sgm.node0, sgm.node1});
+    offsets.push_back(static_cast<std::int64_t>(connectivity.size()));
+    types.push_back(3);  // VTK_LINE
+  }
+  xml << "</Points>\n<Cells>\n";
+  arrays.add(xml, "Int64", "connectivity", 1, connectivity);
+  arrays.add(xml, "Int64", "offsets", 1, offsets);
+  arrays.add(xml, "UInt8", "types", 1, types);
+  xml << "</Cells>\n<PointData Scalars=\"alpha\" Tensors=\"metric_tensor\">\n";
+  std::vector<std::int32_t> ints(n);
+  for (std::size_t i = 0; i < n; ++i) ints[i] = static_cast<std::int32_t>(c.kind[i]);
+  arrays.add(xml, "Int32", "kind", 1, ints);
+  std::vector<double> metric, tensor;
+  metric.reserve(3 * n);
+  tensor.reserve(9 * n);
+  for (const core::Metric2& m : c.metric) {
+    metric.insert(metric.end(), {m.a(), m.b(), m.c()});
+    tensor.insert(tensor.end(), {m.a(), m.b(), 0.0, m.b(), m.c(), 0.0, 0.0, 0.0, 0.0});
+  }
+  arrays.add(xml, "Float64", "metric", 3, metric);
+  // The same metric as the 3 x 3 tensor VTK's tensor filters take (the third row and
+  // column zero: the metric of the parametric plane).
+  arrays.add(xml, "Float64", "metric_tensor", 9, tensor);
+  arrays.add(xml, "Float64", "alpha", 1, q.alpha);
+  for (std::size_t i = 0; i < n; ++i) ints[i] = q.nc[i];
+  arrays.add(xml, "Int32", "NC", 1, ints);
   if (!c.patch.empty()) {
-    out << "<DataArray type=\"Int32\" Name=\"patch\" format=\"ascii\">\n";
-    for (std::size_t i = 0; i < n; ++i) out << c.patch[i] << '\n';
-    out << "</DataArray>\n";
+    for (std::size_t i = 0; i < n; ++i) ints[i] = c.patch[i];
+    arrays.add(xml, "Int32", "patch", 1, ints);
   }
-  for (const auto& [name, values] : extra) {
-    out << "<DataArray type=\"Float64\" Name=\"" << name << "\" format=\"ascii\">\n";
-    for (std::size_t i = 0; i < n; ++i) out << format_double((*values)[i]) << '\n';
-    out << "</DataArray>\n";
+  for (const auto& [name, values] : extra) arrays.add(xml, "Float64", name, 1, *values);
+  xml << "</PointData>\n";
+  if (lines > 0) {
+    // Cell data for the line cells only would need a value per cell: kind 3 marks them.
+    std::vector<std::int32_t> cell_kind(n + lines, 3);
+    for (std::size_t i = 0; i < n; ++i) cell_kind[i] = static_cast<std::int32_t>(c.kind[i]);
+    xml << "<CellData>\n";
+    arrays.add(xml, "Int32", "cell_kind", 1, cell_kind);
+    xml << "</CellData>\n";
   }
-  out << "</PointData>\n</Piece>\n</UnstructuredGrid>\n</VTKFile>\n";
+  xml << "</Piece>\n</UnstructuredGrid>\n<AppendedData encoding=\"raw\">\n_";
+  std::string out = xml.str();
+  out += arrays.data();
+  out += "\n</AppendedData>\n</VTKFile>\n";
+  return out;
+}
+
+std::string pvd_series(const std::vector<std::pair<double, std::string>>& files) {
+  std::ostringstream out;
+  out << "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"1.0\" byte_order=\"LittleEndian\">\n<Collection>\n";
+  for (const auto& [time, file] : files)
+    out << "<DataSet timestep=\"" << format_double(time) << "\" part=\"0\" file=\"" << file << "\"/>\n";
+  out << "</Collection>\n</VTKFile>\n";
   return out.str();
 }
 
@@ -217,7 +282,7 @@ void add_cloud_files(OutputSet& out, const core::PointCloud& cloud, const genera
                      const std::vector<core::BoundarySegment>& boundary, const std::string& title, const NodeColumns& extra,
                      const std::string& vtu_name) {
   out.add("cloud.csv", cloud_csv(cloud, quality, extra));
-  out.add(vtu_name, cloud_vtu(cloud, quality, extra));
+  out.add(vtu_name, cloud_vtu(cloud, quality, extra, boundary));
   out.add("cloud.svg", cloud_svg(cloud, quality, boundary, title));
 }
 

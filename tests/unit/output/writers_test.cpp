@@ -7,6 +7,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <fstream>
 #include <sstream>
 
@@ -34,6 +36,67 @@ TEST(Writers, CloudCsvHasTheDocumentedColumns) {
   EXPECT_EQ(header, "id,kind,x,y,z,pu,pv,m11,m12,m22,curve,nx,ny,alpha,nc,patch");
   EXPECT_EQ(row0, "0,control,0.5,0.25,0,0.5,0.25,4,0,4,outer,0,-1,0.01,0,");
   EXPECT_EQ(row1, "1,interior,0.1,0.2,0,0.1,0.2,100,1,100,,0,0,0.9,4,");
+}
+
+// The appended array `name` of a VTU written by cloud_vtu: its declared type and components,
+// and its values read back from the raw block (UInt64 byte count, then the bytes).
+template <typename T>
+std::vector<T> vtu_array(const std::string& vtu, const std::string& name, int* components = nullptr) {
+  const std::size_t at = vtu.find("Name=\"" + name + "\"");
+  if (at == std::string::npos) return {};
+  const std::size_t comp = vtu.find("NumberOfComponents=\"", at) + 20;
+  if (components) *components = std::stoi(vtu.substr(comp));
+  const std::size_t off = vtu.find("offset=\"", at) + 8;
+  const std::size_t offset = std::stoul(vtu.substr(off));
+  const std::size_t block = vtu.find("<AppendedData encoding=\"raw\">\n_") + 31;
+  std::uint64_t bytes = 0;
+  std::memcpy(&bytes, vtu.data() + block + offset, sizeof bytes);
+  std::vector<T> out(bytes / sizeof(T));
+  std::memcpy(out.data(), vtu.data() + block + offset + sizeof bytes, bytes);
+  return out;
+}
+
+// cloud.vtu: binary appended arrays holding the cloud's values exactly, a vertex cell per
+// node and a line cell per boundary segment, the metric also as a 3 x 3 tensor.
+TEST(Writers, CloudVtuIsBinaryWithTheCloudsValuesBoundaryLinesAndTheMetricTensor) {
+  core::PointCloud c;
+  c.curve_names = {"outer"};
+  c.add({0.5, 0.25}, {0.5, 0.25, 0}, core::NodeKind::Control, 0, {0, -1}, core::Metric2(4, 0, 4));
+  c.add({1.0, 0.25}, {1.0, 0.25, 0}, core::NodeKind::Boundary, 0, {0, -1}, core::Metric2(4, 0.5, 9));
+  c.add({0.1, 0.2}, {0.1, 0.2, 0}, core::NodeKind::Interior, -1, {0, 0}, core::Metric2(100, 1, 100));
+  generator::NodeQuality q;
+  q.alpha = {0.01, 0.5, 0.9};
+  q.nc = {0, 2, 4};
+  const std::vector<double> uh{1.5, -2.0, 1.0 / 3.0};
+  const std::vector<core::BoundarySegment> boundary{{0, 1, {0.5, 0.25}, {1.0, 0.25}}};
+  const std::string vtu = cloud_vtu(c, q, {{"uh", &uh}}, boundary);
+  EXPECT_NE(vtu.find("header_type=\"UInt64\""), std::string::npos);
+  EXPECT_NE(vtu.find("NumberOfPoints=\"3\" NumberOfCells=\"4\""), std::string::npos);
+  EXPECT_NE(vtu.find("Tensors=\"metric_tensor\""), std::string::npos);
+  EXPECT_EQ(vtu.find("format=\"ascii\""), std::string::npos);
+  EXPECT_EQ(vtu_array<double>(vtu, "Points"), (std::vector<double>{0.5, 0.25, 0, 1.0, 0.25, 0, 0.1, 0.2, 0}));
+  EXPECT_EQ(vtu_array<std::int64_t>(vtu, "connectivity"), (std::vector<std::int64_t>{0, 1, 2, 0, 1}));
+  EXPECT_EQ(vtu_array<std::int64_t>(vtu, "offsets"), (std::vector<std::int64_t>{1, 2, 3, 5}));
+  EXPECT_EQ(vtu_array<std::uint8_t>(vtu, "types"), (std::vector<std::uint8_t>{1, 1, 1, 3}));
+  EXPECT_EQ(vtu_array<std::int32_t>(vtu, "kind"), (std::vector<std::int32_t>{0, 1, 2}));
+  int components = 0;
+  EXPECT_EQ(vtu_array<double>(vtu, "metric", &components), (std::vector<double>{4, 0, 4, 4, 0.5, 9, 100, 1, 100}));
+  EXPECT_EQ(components, 3);
+  const std::vector<double> tensor = vtu_array<double>(vtu, "metric_tensor", &components);
+  EXPECT_EQ(components, 9);
+  ASSERT_EQ(tensor.size(), 27u);
+  EXPECT_EQ(std::vector<double>(tensor.begin() + 9, tensor.begin() + 18), (std::vector<double>{4, 0.5, 0, 0.5, 9, 0, 0, 0, 0}));
+  EXPECT_EQ(vtu_array<double>(vtu, "alpha"), q.alpha);
+  EXPECT_EQ(vtu_array<std::int32_t>(vtu, "NC"), (std::vector<std::int32_t>{0, 2, 4}));
+  EXPECT_EQ(vtu_array<double>(vtu, "uh"), uh);
+  EXPECT_EQ(vtu_array<std::int32_t>(vtu, "cell_kind"), (std::vector<std::int32_t>{0, 1, 2, 3}));
+  EXPECT_TRUE(vtu.ends_with("\n</AppendedData>\n</VTKFile>\n"));
+}
+
+TEST(Writers, PvdListsTheLevelsAsATimeSeries) {
+  const std::string pvd = pvd_series({{0, "level-00/cloud.vtu"}, {1, "level-01/cloud.vtu"}});
+  EXPECT_NE(pvd.find("type=\"Collection\""), std::string::npos);
+  EXPECT_NE(pvd.find("<DataSet timestep=\"1\" part=\"0\" file=\"level-01/cloud.vtu\"/>"), std::string::npos);
 }
 
 TEST(Writers, OutputSetWritesNothingUntilCommitted) {

@@ -40,7 +40,8 @@ class RunFolder {
   // A completed level's folder: cloud.csv, cloud.vtu, cloud.svg (titled `title`), the
   // next metrics (background.csv) and, last, level.json, which marks the level complete.
   void write_level(const adapt::LevelResult& r, const LevelRecord& record, const std::string& title, const NodeColumns& columns);
-  // convergence.csv and report.html of the given runs (this one first).
+  // convergence.csv, report.html of the given runs (this one first) and levels.pvd (the
+  // levels' cloud.vtu as a series for ParaView).
   void write_tables(const std::vector<LevelRecord>& levels, const std::vector<ReportRun>& report) const;
   // A run that completed no level leaves nothing behind: its run.json is removed, and the
   // folder too when this run created it and it is empty.

@@ -52,7 +52,13 @@ using NodeColumns = std::vector<std::pair<std::string, const std::vector<double>
 std::string cloud_csv(const core::PointCloud& cloud, const generator::NodeQuality& quality, const NodeColumns& extra = {});
 // VTK XML unstructured grid of vertex cells with point data kind, metric, alpha, NC and the
 // extra columns.
-std::string cloud_vtu(const core::PointCloud& cloud, const generator::NodeQuality& quality, const NodeColumns& extra = {});
+// A VTK XML unstructured grid with raw appended (binary) arrays: a vertex cell per node and a
+// line cell per boundary segment; point data kind, metric (3 components), metric_tensor
+// (3 x 3, the active tensors), alpha, NC, patch (surface models) and the extra columns.
+std::string cloud_vtu(const core::PointCloud& cloud, const generator::NodeQuality& quality, const NodeColumns& extra = {},
+                      const std::vector<core::BoundarySegment>& boundary = {});
+// A ParaView collection (.pvd) of (time, file) datasets: the levels of an adaptive run.
+std::string pvd_series(const std::vector<std::pair<double, std::string>>& files);
 // cloud.svg: the boundary segments and the nodes, coloured by alpha.
 std::string cloud_svg(const core::PointCloud& cloud, const generator::NodeQuality& quality,
                       const std::vector<core::BoundarySegment>& boundary, const std::string& title);
