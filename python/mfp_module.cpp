@@ -42,14 +42,18 @@ class CallableMetric final : public core::MetricField {
     }
     if (py::isinstance<py::float_>(v) || py::isinstance<py::int_>(v)) {
       const double h = v.cast<double>();
-      if (!(h > 0.0) || !std::isfinite(h)) throw core::InputError({"<python>", 0, 0, "metric"}, "the metric function gave h = " + std::to_string(h) + " at (" + std::to_string(p.x()) + ", " + std::to_string(p.y()) + "); h must be > 0 and finite");
+      if (!(h > 0.0) || !std::isfinite(h))
+        throw core::InputError({"<python>", 0, 0, "metric"}, "the metric function gave h = " + std::to_string(h) + " at (" +
+                                                                 std::to_string(p.x()) + ", " + std::to_string(p.y()) +
+                                                                 "); h must be > 0 and finite");
       return core::Metric2::isotropic(h);
     }
     const auto m = v.cast<std::vector<double>>();
     if (m.size() != 3) throw core::InputError({"<python>", 0, 0, "metric"}, "the metric function must return h or (m11, m12, m22)");
     const core::Metric2 out(m[0], m[1], m[2]);
     if (!(m[0] > 0.0 && m[0] * m[2] - m[1] * m[1] > 0.0) || !std::isfinite(m[0] + m[1] + m[2]))
-      throw core::InputError({"<python>", 0, 0, "metric"}, "the metric function's tensor is not symmetric positive definite at (" + std::to_string(p.x()) + ", " + std::to_string(p.y()) + ")");
+      throw core::InputError({"<python>", 0, 0, "metric"}, "the metric function's tensor is not symmetric positive definite at (" +
+                                                               std::to_string(p.x()) + ", " + std::to_string(p.y()) + ")");
     return out;
   }
 
@@ -176,9 +180,8 @@ py::list adapt_case(const io::Case& given, const std::string& out_dir, bool resu
   app::AdaptFlags flags;
   flags.resume = resume;
   flags.progress = false;
-  const app::RunOutcome run = io::located(c, [&] {
-    return app::adapt_run(c, io::make_problem(c), c.adapt, out_dir.empty() ? c.output_dir : out_dir, flags, c.name, false);
-  });
+  const app::RunOutcome run = io::located(
+      c, [&] { return app::adapt_run(c, io::make_problem(c), c.adapt, out_dir.empty() ? c.output_dir : out_dir, flags, c.name, false); });
   py::list table;
   for (const io::LevelRecord& r : run.levels) {
     py::dict row;
@@ -248,8 +251,9 @@ PYBIND11_MODULE(mfp, m) {
       .def_readonly("iterations", &Solution::iterations)
       .def_readonly("residual", &Solution::residual);
 
-  m.def("read_case", [](const std::string& path) { return io::read_case(path); }, py::arg("path"),
-        "Reads and checks a case file; bad input raises mfp.InputError.");
+  m.def(
+      "read_case", [](const std::string& path) { return io::read_case(path); }, py::arg("path"),
+      "Reads and checks a case file; bad input raises mfp.InputError.");
   m.def("parse_case", &io::parse_case, py::arg("text"), py::arg("path") = "<string>", "A case from YAML text.");
   m.def(
       "generate", [](const io::Case& c, const py::object& metric) { return make_cloud(generate_case(with_metric(c, metric))); },

@@ -41,7 +41,8 @@ endforeach()
 mfp_test(benchmark_sources_test LINKS mfp_case SOURCES
   e2e/benchmark_sources_test.cpp)
 
-mfp_test(output_test LINKS mfp_output SOURCES
+find_package(ZLIB REQUIRED)
+mfp_test(output_test LINKS mfp_output ZLIB::ZLIB SOURCES
   unit/output/writers_test.cpp
   unit/output/run_folder_test.cpp)
 

@@ -105,3 +105,39 @@ def test_adapt_returns_the_convergence_table_and_writes_the_run(tmp_path):
     assert table[2]["points"] > table[0]["points"] and table[2]["err_max"] < table[0]["err_max"]
     written = read_csv(tmp_path / "run" / "convergence.csv")
     assert [float(r["err_max"]) for r in written] == [row["err_max"] for row in table]
+
+
+def test_vtk_reads_cloud_vtu_with_the_clouds_values_and_the_metric_tensor(tmp_path):
+    vtk = pytest.importorskip("vtk")  # Debian python3-vtk9 (scripts/install-deps.sh)
+    from vtk.util.numpy_support import vtk_to_numpy
+
+    assert cli("solve", case_path("solver/poisson-holes.yaml"), "-o", str(tmp_path)).returncode == 0
+    reader = vtk.vtkXMLUnstructuredGridReader()
+    reader.SetFileName(str(tmp_path / "solution.vtu"))
+    reader.Update()
+    assert reader.GetErrorCode() == 0
+    grid = reader.GetOutput()
+    rows = read_csv(tmp_path / "cloud.csv")
+    assert grid.GetNumberOfPoints() == len(rows)
+    points = vtk_to_numpy(grid.GetPoints().GetData())
+    assert np.array_equal(points[:, :2], np.array([[float(r["x"]), float(r["y"])] for r in rows]))
+    data = grid.GetPointData()
+    assert np.array_equal(vtk_to_numpy(data.GetArray("uh")), np.array([float(r["uh"]) for r in rows]))
+    tensors = data.GetTensors()
+    assert tensors.GetName() == "metric_tensor" and tensors.GetNumberOfComponents() == 9
+    assert np.array_equal(vtk_to_numpy(tensors)[:, 4], np.array([float(r["m22"]) for r in rows]))
+    # A vertex per node, then the boundary as lines (the holes' too).
+    types = {grid.GetCellType(i) for i in range(grid.GetNumberOfCells())}
+    assert types == {vtk.VTK_VERTEX, vtk.VTK_LINE}
+    boundary = sum(1 for r in rows if r["kind"] != "interior")
+    assert grid.GetNumberOfCells() == len(rows) + boundary  # closed loops: one segment per boundary node
+
+
+def test_levels_pvd_names_every_levels_cloud(tmp_path):
+    import xml.etree.ElementTree as ET
+
+    text = open(case_path("benchmarks/lshape.yaml")).read().replace("levels: 8", "levels: 2")
+    mfp.adapt(mfp.parse_case(text, str(tmp_path / "lshape.yaml")), str(tmp_path / "run"))
+    sets = ET.parse(tmp_path / "run" / "levels.pvd").getroot().find("Collection").findall("DataSet")
+    assert [(d.get("timestep"), d.get("file")) for d in sets] == [("0", "level-00/cloud.vtu"), ("1", "level-01/cloud.vtu")]
+    assert all((tmp_path / "run" / d.get("file")).exists() for d in sets)

@@ -12,6 +12,8 @@
 #include <sstream>
 #include <system_error>
 
+#include <zlib.h>
+
 namespace mfp::io {
 
 namespace fs = std::filesystem;
@@ -100,23 +102,41 @@ std::string cloud_csv(const core::PointCloud& c, const generator::NodeQuality& q
 
 namespace {
 
-// A VTK XML file's data arrays in raw appended form: each array's XML element names its
-// offset into the appended block, which holds, per array, its byte count (UInt64) and its
-// little-endian values.
+// A VTK XML file's data arrays in raw appended form, zlib-compressed as VTK's
+// vtkZLibDataCompressor reads them: each array's XML element names its offset into the
+// appended block, which holds, per array, a header of UInt64s (the number of blocks, the
+// block size, the size of a last partial block or 0, each block's compressed size) and the
+// compressed blocks.
 class AppendedArrays {
  public:
+  static constexpr std::size_t kBlock = 1 << 20;  // uncompressed bytes per block
+
   template <typename T>
   void add(std::ostringstream& xml, const char* type, const std::string& name, int components, const std::vector<T>& values) {
     xml << "<DataArray type=\"" << type << "\" Name=\"" << name << "\" NumberOfComponents=\"" << components
         << "\" format=\"appended\" offset=\"" << data_.size() << "\"/>\n";
-    const std::uint64_t bytes = values.size() * sizeof(T);
-    append(&bytes, sizeof bytes);
-    append(values.data(), bytes);
+    const std::size_t bytes = values.size() * sizeof(T);
+    const char* raw = reinterpret_cast<const char*>(values.data());
+    const std::size_t blocks = (bytes + kBlock - 1) / kBlock;
+    std::vector<std::uint64_t> header{blocks, kBlock, bytes % kBlock};
+    std::string compressed;
+    for (std::size_t b = 0; b < blocks; ++b) {
+      const std::size_t size = std::min(kBlock, bytes - b * kBlock);
+      uLongf out_size = compressBound(static_cast<uLong>(size));
+      std::string block(out_size, '\0');
+      const int rc = compress2(reinterpret_cast<Bytef*>(block.data()), &out_size, reinterpret_cast<const Bytef*>(raw + b * kBlock),
+                               static_cast<uLong>(size), 6);
+      MFP_CHECK(rc == Z_OK, "zlib could not compress a VTU array");
+      block.resize(out_size);
+      header.push_back(out_size);
+      compressed += block;
+    }
+    data_.append(reinterpret_cast<const char*>(header.data()), header.size() * sizeof(std::uint64_t));
+    data_ += compressed;
   }
   const std::string& data() const { return data_; }
 
  private:
-  void append(const void* p, std::size_t n) { data_.append(static_cast<const char*>(p), n); }
   std::string data_;
 };
 
@@ -129,7 +149,8 @@ std::string cloud_vtu(const core::PointCloud& c, const generator::NodeQuality& q
   std::ostringstream xml;
   AppendedArrays arrays;
   xml << "<?xml version=\"1.0\"?>\n"
-      << "<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\"LittleEndian\" header_type=\"UInt64\">\n"
+      << "<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\"LittleEndian\" header_type=\"UInt64\" "
+         "compressor=\"vtkZLibDataCompressor\">\n"
       << "<UnstructuredGrid>\n<Piece NumberOfPoints=\"" << n << "\" NumberOfCells=\"" << n + lines << "\">\n<Points>\n";
   std::vector<double> xyz;
   xyz.reserve(3 * n);

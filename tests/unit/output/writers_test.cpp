@@ -5,6 +5,7 @@
 #include "support.hpp"
 
 #include <gtest/gtest.h>
+#include <zlib.h>
 
 #include <cmath>
 #include <cstdint>
@@ -38,8 +39,8 @@ TEST(Writers, CloudCsvHasTheDocumentedColumns) {
   EXPECT_EQ(row1, "1,interior,0.1,0.2,0,0.1,0.2,100,1,100,,0,0,0.9,4,");
 }
 
-// The appended array `name` of a VTU written by cloud_vtu: its declared type and components,
-// and its values read back from the raw block (UInt64 byte count, then the bytes).
+// The appended array `name` of a VTU written by cloud_vtu: its declared components, and its
+// values read back from the raw block (the UInt64 header of zlib blocks, then the blocks).
 template <typename T>
 std::vector<T> vtu_array(const std::string& vtu, const std::string& name, int* components = nullptr) {
   const std::size_t at = vtu.find("Name=\"" + name + "\"");
@@ -47,16 +48,28 @@ std::vector<T> vtu_array(const std::string& vtu, const std::string& name, int* c
   const std::size_t comp = vtu.find("NumberOfComponents=\"", at) + 20;
   if (components) *components = std::stoi(vtu.substr(comp));
   const std::size_t off = vtu.find("offset=\"", at) + 8;
-  const std::size_t offset = std::stoul(vtu.substr(off));
-  const std::size_t block = vtu.find("<AppendedData encoding=\"raw\">\n_") + 31;
-  std::uint64_t bytes = 0;
-  std::memcpy(&bytes, vtu.data() + block + offset, sizeof bytes);
-  std::vector<T> out(bytes / sizeof(T));
-  std::memcpy(out.data(), vtu.data() + block + offset + sizeof bytes, bytes);
-  return out;
+  const char* p = vtu.data() + vtu.find("<AppendedData encoding=\"raw\">\n_") + 31 + std::stoul(vtu.substr(off));
+  std::uint64_t head[3];
+  std::memcpy(head, p, sizeof head);
+  const std::uint64_t blocks = head[0], block = head[1], last = head[2];
+  std::vector<std::uint64_t> sizes(blocks);
+  std::memcpy(sizes.data(), p + sizeof head, blocks * sizeof(std::uint64_t));
+  const char* data = p + sizeof head + blocks * sizeof(std::uint64_t);
+  std::string raw;
+  for (std::uint64_t b = 0; b < blocks; ++b) {
+    uLongf size = static_cast<uLongf>(b + 1 == blocks && last > 0 ? last : block);
+    std::string out(size, '\0');
+    EXPECT_EQ(uncompress(reinterpret_cast<Bytef*>(out.data()), &size, reinterpret_cast<const Bytef*>(data), static_cast<uLong>(sizes[b])),
+              Z_OK);
+    raw += out.substr(0, size);
+    data += sizes[b];
+  }
+  std::vector<T> values(raw.size() / sizeof(T));
+  std::memcpy(values.data(), raw.data(), values.size() * sizeof(T));
+  return values;
 }
 
-// cloud.vtu: binary appended arrays holding the cloud's values exactly, a vertex cell per
+// cloud.vtu: binary appended, compressed arrays holding the cloud's values exactly, a vertex cell per
 // node and a line cell per boundary segment, the metric also as a 3 x 3 tensor.
 TEST(Writers, CloudVtuIsBinaryWithTheCloudsValuesBoundaryLinesAndTheMetricTensor) {
   core::PointCloud c;
@@ -70,7 +83,7 @@ TEST(Writers, CloudVtuIsBinaryWithTheCloudsValuesBoundaryLinesAndTheMetricTensor
   const std::vector<double> uh{1.5, -2.0, 1.0 / 3.0};
   const std::vector<core::BoundarySegment> boundary{{0, 1, {0.5, 0.25}, {1.0, 0.25}}};
   const std::string vtu = cloud_vtu(c, q, {{"uh", &uh}}, boundary);
-  EXPECT_NE(vtu.find("header_type=\"UInt64\""), std::string::npos);
+  EXPECT_NE(vtu.find("header_type=\"UInt64\" compressor=\"vtkZLibDataCompressor\""), std::string::npos);
   EXPECT_NE(vtu.find("NumberOfPoints=\"3\" NumberOfCells=\"4\""), std::string::npos);
   EXPECT_NE(vtu.find("Tensors=\"metric_tensor\""), std::string::npos);
   EXPECT_EQ(vtu.find("format=\"ascii\""), std::string::npos);
