@@ -47,6 +47,18 @@ bool running() {
 
 }  // namespace
 
+}  // namespace mfp::solver
+
+#if defined(__SANITIZE_ADDRESS__)
+// LeakSanitizer's hook, asked at exit: Open MPI's start-up (its plugins, hwloc, PMIx) leaves
+// allocations that it never frees, reached through libraries without frame pointers, so no
+// suppression can name them. A sanitizer build checks leaks at exit only in processes that
+// did not start PETSc (every test that does not solve with it).
+extern "C" int __lsan_is_turned_off() { return mfp::solver::g_started_here ? 1 : 0; }
+#endif
+
+namespace mfp::solver {
+
 Processes processes() {
   Processes p;
   if (!running()) return p;

@@ -68,8 +68,13 @@ INSTANTIATE_TEST_SUITE_P(
     NearDegenerate, Robustness,
     ::testing::Values(
         // Two polygon corners 1e-13 apart: a zero-length side for the geometry's tolerance.
-        Degenerate{"points-1e-13-apart", "    - {id: outer, type: polyline, points: [[0,0],[1,0],[1,1],[0,1],[0,1e-13]], closed: true}\n",
-                   kOuter, "metric: {h: 0.05}\n", "zero length"},
+        Degenerate{"points-1e-13-apart",
+                   "    - {id: outer, type: polyline, points: [[0,0],[1,0],[1,1],[0,1],[1e-13,1e-13]], closed: true}\n", kOuter,
+                   "metric: {h: 0.05}\n", "zero length"},
+        // A vertex 1e-13 from a corner on a straight side is no corner: the side is one piece.
+        Degenerate{"collinear-vertex-1e-13-from-a-corner",
+                   "    - {id: outer, type: polyline, points: [[0,0],[1,0],[1,1],[0,1],[0,1e-13]], closed: true}\n", kOuter,
+                   "metric: {h: 0.05}\n", nullptr},
         // A hole 1e-9 from the outer boundary, and two holes 1e-9 apart.
         Degenerate{"hole-1e-9-from-the-boundary", kSquare + "    - {id: hole, type: circle, center: [0.5, 0.3], radius: 0.299999999}\n",
                    kOuter + "    - [hole]\n", "metric: {h: 0.05}\n", nullptr},

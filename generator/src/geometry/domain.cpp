@@ -19,10 +19,7 @@ int Geometry::find_curve(const std::string& id) const {
 std::vector<Vec2> sample_piece(const NurbsCurve& curve) {
   const std::vector<double> br = curve.breaks();
   std::vector<Vec2> pts;
-  if (curve.degree() == 1 && curve.points().size() == 2) {
-    pts = {curve.start(), curve.end()};
-    return pts;
-  }
+  if (curve.degree() == 1) return curve.points();  // a line or a polyline: exact
   const int per_span = std::clamp(16 * curve.degree(), 16, 64);
   for (std::size_t s = 0; s + 1 < br.size(); ++s)
     for (int k = 0; k < per_span; ++k) pts.push_back(curve.point(br[s] + (br[s + 1] - br[s]) * k / per_span));

@@ -40,6 +40,60 @@ NurbsCurve::NurbsCurve(int degree, std::vector<Vec2> points, std::vector<double>
 
 NurbsCurve NurbsCurve::line(const Vec2& from, const Vec2& to) { return NurbsCurve(1, {from, to}, {1.0, 1.0}, {0.0, 0.0, 1.0, 1.0}); }
 
+NurbsCurve NurbsCurve::polyline(const std::vector<Vec2>& points) {
+  if (points.size() < 2) throw std::invalid_argument("a polyline needs two points at least");
+  if (points.size() == 2) return line(points[0], points[1]);
+  std::vector<double> length{0.0};
+  for (std::size_t i = 0; i + 1 < points.size(); ++i) length.push_back(length.back() + (points[i + 1] - points[i]).norm());
+  std::vector<double> knots{0.0};
+  for (double l : length) knots.push_back(l / length.back());
+  knots.back() = 1.0;
+  knots.push_back(1.0);
+  return NurbsCurve(1, points, std::vector<double>(points.size(), 1.0), std::move(knots));
+}
+
+std::vector<NurbsCurve> polyline_pieces(std::vector<Vec2> points, bool closed, const std::vector<Vec2>& pinned) {
+  const std::size_t m = points.size() - 1;  // segments
+  const double threshold = kPolylineCornerDegrees * std::numbers::pi / 180.0 + 1e-9;
+  auto turn = [&](std::size_t in, std::size_t out) {
+    const Vec2 a = points[in + 1] - points[in], b = points[out + 1] - points[out];
+    return std::abs(std::atan2(a.x() * b.y() - a.y() * b.x(), a.dot(b)));
+  };
+  // corner[i]: vertex i ends a piece (the ends of an open polyline always do).
+  std::vector<char> corner(m + 1, 0);
+  corner[0] = corner[m] = 1;
+  auto is_pinned = [&](const Vec2& v) {
+    for (const Vec2& p : pinned)
+      if ((v - p).norm() <= 1e-12 * std::max(1.0, p.norm())) return true;
+    return false;
+  };
+  for (std::size_t i = 1; i < m; ++i) corner[i] = turn(i - 1, i) > threshold || is_pinned(points[i]);
+  if (closed) {
+    corner[0] = corner[m] = turn(m - 1, 0) > threshold || is_pinned(points[0]);
+    const auto first = std::find(corner.begin(), corner.end(), 1);
+    if (first == corner.end()) return {NurbsCurve::polyline(points)};  // smooth all round
+    // Start at the first corner.
+    const std::size_t k = static_cast<std::size_t>(first - corner.begin());
+    if (k != 0) {
+      std::vector<Vec2> rotated(points.begin() + static_cast<std::ptrdiff_t>(k), points.end() - 1);
+      rotated.insert(rotated.end(), points.begin(), points.begin() + static_cast<std::ptrdiff_t>(k) + 1);
+      std::vector<char> rc(corner.begin() + static_cast<std::ptrdiff_t>(k), corner.end() - 1);
+      rc.insert(rc.end(), corner.begin(), corner.begin() + static_cast<std::ptrdiff_t>(k) + 1);
+      points = std::move(rotated);
+      corner = std::move(rc);
+    }
+  }
+  std::vector<NurbsCurve> pieces;
+  std::size_t start = 0;
+  for (std::size_t i = 1; i <= m; ++i)
+    if (corner[i]) {
+      pieces.push_back(
+          NurbsCurve::polyline({points.begin() + static_cast<std::ptrdiff_t>(start), points.begin() + static_cast<std::ptrdiff_t>(i) + 1}));
+      start = i;
+    }
+  return pieces;
+}
+
 NurbsCurve NurbsCurve::circle(const Vec2& center, double radius) { return arc(center, radius, 0.0, 2.0 * std::numbers::pi); }
 
 NurbsCurve NurbsCurve::arc(const Vec2& center, double radius, double start_angle, double end_angle) {

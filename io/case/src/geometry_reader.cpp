@@ -31,7 +31,8 @@ CurveUse curve_use(const YamlReader& y, const YAML::Node& n, const std::string& 
   return u;
 }
 
-void read_curve(const YamlReader& y, const YAML::Node& n, const std::string& key, Geometry& g, std::string* edge) {
+void read_curve(const YamlReader& y, const YAML::Node& n, const std::string& key, Geometry& g, std::string* edge, int* polyline) {
+  if (polyline != nullptr) *polyline = -1;
   if (!n.IsMap()) y.fail(n, key, "expected a curve {id: ..., type: ...}");
   const std::string type = y.string(y.require(n, key, "type"), key + ".type");
   Curve c;
@@ -56,12 +57,18 @@ void read_curve(const YamlReader& y, const YAML::Node& n, const std::string& key
       const bool closed = n["closed"] ? y.boolean(n["closed"], key + ".closed") : false;
       if (pts.size() < 2) y.fail(n["points"], key + ".points", "a polyline needs at least 2 points");
       if (closed) pts.push_back(pts.front());
-      for (std::size_t i = 0; i + 1 < pts.size(); ++i) {
+      for (std::size_t i = 0; i + 1 < pts.size(); ++i)
         if (pts[i] == pts[i + 1])
           y.fail(n["points"], key + ".points",
                  "zero-length curve: points " + std::to_string(i) + " and " +
                      std::to_string((i + 1) % (closed ? pts.size() - 1 : pts.size())) + " coincide");
-        c.pieces.push_back(NurbsCurve::line(pts[i], pts[i + 1]));
+      if (polyline != nullptr) {
+        // One line per segment for now; read_trim joins them between corners once it knows
+        // every curve (a vertex where another curve ends stays a corner).
+        for (std::size_t i = 0; i + 1 < pts.size(); ++i) c.pieces.push_back(NurbsCurve::line(pts[i], pts[i + 1]));
+        *polyline = closed ? 1 : 0;
+      } else {
+        c.pieces = generator::polyline_pieces(pts, closed);
       }
     } else if (type == "line") {
       y.expect_map(n, key, {"id", "type", "edge", "from", "to"});
@@ -119,13 +126,16 @@ void read_curve(const YamlReader& y, const YAML::Node& n, const std::string& key
 
 void read_trim(const YamlReader& y, const YAML::Node& g, const std::string& key, Geometry& geom, std::vector<std::string>* edges,
                bool outer_given) {
+  std::vector<std::pair<int, bool>> polylines;  // (curve, closed)
   if (g["curves"]) {
     const YAML::Node curves = g["curves"];
     y.expect_sequence(curves, key + ".curves");
     for (std::size_t i = 0; i < curves.size(); ++i) {
       std::string edge;
-      read_curve(y, curves[i], YamlReader::index(key + ".curves", i), geom, edges != nullptr ? &edge : nullptr);
+      int polyline = -1;
+      read_curve(y, curves[i], YamlReader::index(key + ".curves", i), geom, edges != nullptr ? &edge : nullptr, &polyline);
       if (edges != nullptr) edges->push_back(edge);
+      if (polyline >= 0) polylines.emplace_back(static_cast<int>(geom.curves.size()) - 1, polyline == 1);
     }
   } else if (!outer_given) {
     y.require(g, key, "curves");
@@ -154,6 +164,18 @@ void read_trim(const YamlReader& y, const YAML::Node& g, const std::string& key,
         y.fail(cracks[j], YamlReader::index(key + ".cracks", j), "a crack cannot be a shared edge");
       geom.cracks.push_back(u);
     }
+  }
+  // Polylines become pieces between their corners; a vertex where another curve ends (an
+  // edge crack's foot, say) is kept as a corner.
+  for (const auto& [ci, closed] : polylines) {
+    std::vector<Vec2> pinned;
+    for (std::size_t other = 0; other < geom.curves.size(); ++other)
+      if (static_cast<int>(other) != ci && !geom.curves[other].pieces.empty())
+        pinned.insert(pinned.end(), {geom.curves[other].pieces.front().start(), geom.curves[other].pieces.back().end()});
+    std::vector<NurbsCurve>& pieces = geom.curves[ci].pieces;
+    std::vector<Vec2> vertices{pieces.front().start()};
+    for (const NurbsCurve& piece : pieces) vertices.push_back(piece.end());
+    pieces = generator::polyline_pieces(std::move(vertices), closed, pinned);
   }
 }
 
@@ -409,12 +431,15 @@ generator::SurfaceModel read_model(const YamlReader& y, const YAML::Node& g) {
       const generator::PoleMap map(patch.surface, *patch.pole);
       for (std::size_t ci = sides_count; ci < patch.trim.curves.size(); ++ci) {
         Curve& c = patch.trim.curves[ci];
-        for (NurbsCurve& piece : c.pieces) {
-          if (piece.degree() != 1 || piece.points().size() != 2)
+        std::vector<NurbsCurve> mapped;
+        for (const NurbsCurve& piece : c.pieces) {
+          if (piece.degree() != 1)
             throw InputError(c.where,
                              "patch '" + patch.id + "' has a pole: its curves must be lines or polylines in (u, v) (curve '" + c.id + "')");
-          piece = map.line_image(piece.points()[0], piece.points()[1]);
+          for (std::size_t k = 0; k + 1 < piece.points().size(); ++k)
+            mapped.push_back(map.line_image(piece.points()[k], piece.points()[k + 1]));
         }
+        c.pieces = std::move(mapped);
       }
     }
     model.patches.push_back(std::move(patch));

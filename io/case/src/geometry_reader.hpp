@@ -13,7 +13,11 @@ namespace mfp::io::detail {
 
 // One curve of `curves:` into g; `edge` receives its model edge name (surface patches only;
 // nullptr refuses the key).
-void read_curve(const YamlReader& y, const YAML::Node& n, const std::string& key, generator::Geometry& g, std::string* edge);
+// polyline: when given, a polyline is left as one line per segment and *polyline says so
+// (0 open, 1 closed; -1 for other curves), for the caller to join (read_trim); without it
+// the polyline's pieces are made at once.
+void read_curve(const YamlReader& y, const YAML::Node& n, const std::string& key, generator::Geometry& g, std::string* edge,
+                int* polyline = nullptr);
 // A curve id ("-id" reversed) of g.
 generator::CurveUse curve_use(const YamlReader& y, const YAML::Node& n, const std::string& key, const generator::Geometry& g);
 

@@ -5,6 +5,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <numbers>
+
 namespace mfp::generator {
 namespace {
 
@@ -29,6 +32,34 @@ Domain plate_with_crack() {
   g.loops = {{{0, false, {}}}, {{2, false, {}}}};
   g.cracks = {{1, false, {}}};
   return Domain::build(g);
+}
+
+// A digitised outline's vertices are geometry, not nodes: a circle given by 20000 vertices
+// gets the nodes its metric asks for (its length over h), one control point, and the nodes
+// lie on the polyline.
+TEST(Boundary, ADigitisedOutlineGetsTheNodesOfItsMetricNotOneNodePerVertex) {
+  std::vector<Vec2> pts;
+  const int vertices = 20000;
+  for (int k = 0; k < vertices; ++k)
+    pts.emplace_back(0.5 + 0.4 * std::cos(2 * std::numbers::pi * k / vertices), 0.5 + 0.4 * std::sin(2 * std::numbers::pi * k / vertices));
+  pts.push_back(pts.front());
+  Geometry g;
+  Curve outline;
+  outline.id = "outline";
+  outline.pieces = polyline_pieces(pts, true);
+  g.curves = {outline};
+  g.loops = {{{0, false, {}}}};
+  const Domain d = Domain::build(g);
+  const double h = 0.01;
+  const BoundaryNodes b = discretize_boundary(d, core::UniformMetricField(core::Metric2::isotropic(h)));
+  const double expected = 2 * std::numbers::pi * 0.4 / h;  // about 251
+  EXPECT_NEAR(static_cast<double>(b.cloud.size()), expected, 2.0);
+  std::size_t control = 0;
+  for (std::size_t i = 0; i < b.cloud.size(); ++i) {
+    control += b.cloud.kind[i] == core::NodeKind::Control;
+    EXPECT_NEAR((b.cloud.uv[i] - Vec2(0.5, 0.5)).norm(), 0.4, 1e-5);  // on the polygon (sagitta 2e-9)
+  }
+  EXPECT_EQ(control, 1u);
 }
 
 TEST(Boundary, ControlPointsComeFirstAndSegmentsHaveEqualMetricLength) {

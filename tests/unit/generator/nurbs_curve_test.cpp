@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <random>
@@ -86,6 +87,48 @@ TEST(NurbsCurve, CheckRejectsInconsistentData) {
   EXPECT_NE(NurbsCurve::check(2, p3, {1, 1, 1}, {0, 0, 0, 0, 0, 0}).find("empty"), std::string::npos);
   EXPECT_NE(NurbsCurve::check(0, p3, {1, 1, 1}, {0, 0, 1, 1}).find("degree"), std::string::npos);
   EXPECT_THROW(NurbsCurve(2, p3, {1, 1}, {0, 0, 0, 1, 1, 1}), std::invalid_argument);
+}
+
+// A polyline is cut only at its corners (a turn above 30 degrees) and its ends; between
+// them one degree-1 piece runs through the vertices, with the parameter along its length.
+TEST(Polyline, PiecesEndOnlyAtCornersAndEnds) {
+  // Open: a 10-degree bend (smooth), a 90-degree corner.
+  const double a = 10.0 * std::numbers::pi / 180.0;
+  const std::vector<Vec2> open{{0, 0}, {1, 0}, {1 + std::cos(a), std::sin(a)}, {1 + std::cos(a), 3}};
+  const std::vector<NurbsCurve> pieces = polyline_pieces(open, false);
+  ASSERT_EQ(pieces.size(), 2u);
+  EXPECT_EQ(pieces[0].points().size(), 3u);
+  EXPECT_EQ(pieces[0].start(), open[0]);
+  EXPECT_EQ(pieces[0].end(), open[2]);
+  EXPECT_EQ(pieces[1].points(), (std::vector<Vec2>{open[2], open[3]}));
+  // Chord-length parameter: the first vertex's knot is at 1 / (1 + 1).
+  EXPECT_NEAR((pieces[0].point(0.5) - open[1]).norm(), 0.0, 1e-15);
+  // A square keeps its four corners, each side a line as before.
+  const std::vector<NurbsCurve> square = polyline_pieces({{0, 0}, {1, 0}, {1, 1}, {0, 1}, {0, 0}}, true);
+  ASSERT_EQ(square.size(), 4u);
+  for (const NurbsCurve& side : square) EXPECT_EQ(side.points().size(), 2u);
+  EXPECT_EQ(square[0].start(), Vec2(0, 0));
+}
+
+TEST(Polyline, ADigitisedCircleIsOnePieceAndAClosedOneStartsAtACorner) {
+  std::vector<Vec2> circle;
+  for (int k = 0; k < 2000; ++k) circle.emplace_back(std::cos(k * 2 * std::numbers::pi / 2000), std::sin(k * 2 * std::numbers::pi / 2000));
+  circle.push_back(circle.front());
+  const std::vector<NurbsCurve> round = polyline_pieces(circle, true);
+  ASSERT_EQ(round.size(), 1u);
+  EXPECT_EQ(round[0].points().size(), 2001u);
+  // A D shape given from the middle of its arc: the pieces start at the first corner.
+  std::vector<Vec2> d;
+  for (int k = -10; k <= 10; ++k) d.emplace_back(std::cos(k * std::numbers::pi / 20), std::sin(k * std::numbers::pi / 20));
+  std::rotate(d.begin(), d.begin() + 10, d.end());  // starts at (1, 0), mid-arc
+  d.push_back(d.front());
+  const std::vector<NurbsCurve> shape = polyline_pieces(d, true);
+  ASSERT_EQ(shape.size(), 2u);  // the straight side from the first corner (0, 1), then the arc
+  EXPECT_NEAR((shape[0].start() - Vec2(0, 1)).norm(), 0.0, 1e-15);
+  EXPECT_EQ(shape[0].points().size(), 2u);
+  EXPECT_EQ(shape[1].points().size(), 21u);
+  EXPECT_EQ(shape[0].end(), shape[1].start());
+  EXPECT_EQ(shape[1].end(), shape[0].start());
 }
 
 }  // namespace

@@ -23,6 +23,9 @@ class NurbsCurve {
 
   // Exact constructions (rational quadratic where curved).
   static NurbsCurve line(const Vec2& from, const Vec2& to);
+  // Degree 1 through the points (at least two), the parameter in [0, 1] proportional to the
+  // chord length; two points give line(from, to).
+  static NurbsCurve polyline(const std::vector<Vec2>& points);
   static NurbsCurve circle(const Vec2& center, double radius);  // counter-clockwise, from angle 0
   // Arc counter-clockwise from start_angle to end_angle (radians, end > start).
   static NurbsCurve arc(const Vec2& center, double radius, double start_angle, double end_angle);
@@ -49,5 +52,14 @@ class NurbsCurve {
   std::vector<double> weights_;
   std::vector<double> knots_;
 };
+
+// A polyline's vertices are geometry, not nodes: the polyline is cut into pieces only at
+// its corners, the vertices where the direction turns by more than kPolylineCornerDegrees
+// (and, open, at its ends); each piece is one degree-1 curve, along which the metric spaces
+// the nodes. `points` has no two equal neighbours; closed: points.back() == points.front(),
+// and the pieces then start at a corner when there is one. A vertex at one of the `pinned`
+// points (where another curve ends) is a corner too.
+inline constexpr double kPolylineCornerDegrees = 30.0;
+std::vector<NurbsCurve> polyline_pieces(std::vector<Vec2> points, bool closed, const std::vector<Vec2>& pinned = {});
 
 }  // namespace mfp::generator
