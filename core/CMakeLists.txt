@@ -2,6 +2,7 @@ add_library(mfp_core
   src/background_csv.cpp
   src/error.cpp
   src/metric.cpp
+  src/medit.cpp
   src/metric_field.cpp
   src/point_cloud.cpp
   src/point_index.cpp

@@ -11,7 +11,7 @@ packages=(
   libeigen3-dev libspdlog-dev libfmt-dev
   libyaml-cpp-dev libmuparser-dev libnanoflann-dev libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  libceres-dev libsuitesparse-dev nlohmann-json3-dev zlib1g-dev
+  libceres-dev libsuitesparse-dev nlohmann-json3-dev zlib1g-dev libcgal-dev
   petsc-dev openmpi-bin
   python3-dev pybind11-dev python3-numpy python3-pytest python3-vtk9
 )

@@ -18,7 +18,8 @@ mfp_test(core_test LINKS mfp_core SOURCES
   unit/core/predicates_test.cpp
   unit/core/point_index_test.cpp
   unit/core/segment_index_test.cpp
-  unit/core/background_mesh_test.cpp)
+  unit/core/background_mesh_test.cpp
+  unit/core/medit_test.cpp)
 
 mfp_test(generator_test LINKS mfp_generator SOURCES
   unit/generator/nurbs_curve_test.cpp
@@ -44,7 +45,8 @@ mfp_test(benchmark_sources_test LINKS mfp_case SOURCES
 find_package(ZLIB REQUIRED)
 mfp_test(output_test LINKS mfp_output ZLIB::ZLIB SOURCES
   unit/output/writers_test.cpp
-  unit/output/run_folder_test.cpp)
+  unit/output/run_folder_test.cpp
+  unit/output/triangulate_test.cpp)
 
 mfp_test(e2e_test LINKS mfp_io mfp_solver mfp_generator mfp_core SOURCES
   e2e/cases_test.cpp

@@ -6,6 +6,7 @@
 
 #include <Eigen/Eigenvalues>
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -134,6 +135,64 @@ Metric2 SmoothBackgroundMesh::at(const Vec2& uv) const {
     wsum += w;
   }
   return exp_symmetric(sum / wsum);
+}
+
+TriangleMetricField::TriangleMetricField(std::vector<Vec2> vertices, std::vector<std::array<int, 3>> triangles,
+                                         std::vector<Metric2> metrics)
+    : vertices_(std::move(vertices)), triangles_(std::move(triangles)), nearest_(vertices_, metrics) {
+  MFP_CHECK(vertices_.size() == metrics.size() && !vertices_.empty(), "a metric per vertex");
+  logs_.reserve(metrics.size());
+  for (const Metric2& m : metrics) logs_.push_back(log_spd(m));
+  for (const Vec2& v : vertices_) bounds_.extend(v);
+  const double area = std::max(bounds_.size().x() * bounds_.size().y(), 1e-300);
+  cell_ = std::max({std::sqrt(area / static_cast<double>(std::max<std::size_t>(1, triangles_.size()))),
+                    std::max(bounds_.size().x(), bounds_.size().y()) / 4096.0, 1e-300});
+  nx_ = std::max(1, static_cast<int>(std::ceil(bounds_.size().x() / cell_)));
+  ny_ = std::max(1, static_cast<int>(std::ceil(bounds_.size().y() / cell_)));
+  auto cells_of = [&](const std::array<int, 3>& t, auto&& f) {
+    Box2 b;
+    for (int k : t) b.extend(vertices_[static_cast<std::size_t>(k)]);
+    const int c0 = std::clamp(static_cast<int>((b.lo.x() - bounds_.lo.x()) / cell_), 0, nx_ - 1);
+    const int c1 = std::clamp(static_cast<int>((b.hi.x() - bounds_.lo.x()) / cell_), 0, nx_ - 1);
+    const int r0 = std::clamp(static_cast<int>((b.lo.y() - bounds_.lo.y()) / cell_), 0, ny_ - 1);
+    const int r1 = std::clamp(static_cast<int>((b.hi.y() - bounds_.lo.y()) / cell_), 0, ny_ - 1);
+    for (int r = r0; r <= r1; ++r)
+      for (int c = c0; c <= c1; ++c) f(r * nx_ + c);
+  };
+  std::vector<int> count(static_cast<std::size_t>(nx_) * ny_ + 1, 0);
+  for (const auto& t : triangles_) cells_of(t, [&](int k) { ++count[static_cast<std::size_t>(k) + 1]; });
+  cell_start_.assign(count.size(), 0);
+  for (std::size_t k = 1; k < count.size(); ++k) cell_start_[k] = cell_start_[k - 1] + count[k];
+  items_.resize(static_cast<std::size_t>(cell_start_.back()));
+  std::vector<int> fill(cell_start_.begin(), cell_start_.end() - 1);
+  for (int i = 0; i < static_cast<int>(triangles_.size()); ++i)
+    cells_of(triangles_[static_cast<std::size_t>(i)],
+             [&](int k) { items_[static_cast<std::size_t>(fill[static_cast<std::size_t>(k)]++)] = i; });
+}
+
+TriangleMetricField::~TriangleMetricField() = default;
+
+Metric2 TriangleMetricField::at(const Vec2& uv) const {
+  if (bounds_.contains(uv)) {
+    const int c = std::clamp(static_cast<int>((uv.x() - bounds_.lo.x()) / cell_), 0, nx_ - 1);
+    const int r = std::clamp(static_cast<int>((uv.y() - bounds_.lo.y()) / cell_), 0, ny_ - 1);
+    const int k = r * nx_ + c;
+    for (int j = cell_start_[static_cast<std::size_t>(k)]; j < cell_start_[static_cast<std::size_t>(k) + 1]; ++j) {
+      const std::array<int, 3>& t = triangles_[static_cast<std::size_t>(items_[static_cast<std::size_t>(j)])];
+      const Vec2 &a = vertices_[static_cast<std::size_t>(t[0])], &b = vertices_[static_cast<std::size_t>(t[1])],
+                 &d = vertices_[static_cast<std::size_t>(t[2])];
+      const double det = (b - a).x() * (d - a).y() - (b - a).y() * (d - a).x();
+      if (det == 0.0) continue;
+      const double l1 = ((uv - a).x() * (d - a).y() - (uv - a).y() * (d - a).x()) / det;
+      const double l2 = ((b - a).x() * (uv - a).y() - (b - a).y() * (uv - a).x()) / det;
+      const double l0 = 1.0 - l1 - l2;
+      constexpr double kEps = -1e-12;
+      if (l0 >= kEps && l1 >= kEps && l2 >= kEps)
+        return exp_symmetric(l0 * logs_[static_cast<std::size_t>(t[0])] + l1 * logs_[static_cast<std::size_t>(t[1])] +
+                             l2 * logs_[static_cast<std::size_t>(t[2])]);
+    }
+  }
+  return nearest_.at(uv);
 }
 
 }  // namespace mfp::core

@@ -135,6 +135,10 @@ void expect_refused(const std::string& command, const BadCase& bc) {
   const std::string path = test::write_file(dir / "case.yaml", bc.yaml);
   test::write_file(dir / "bad.csv", "x,y,m11,m12,m22\n0,0,1,0\n");
   test::write_file(dir / "twice.csv", "x,y,m11,x,m12,m22\n0,0,1,5,0,1\n");
+  const std::string mesh = "MeshVersionFormatted 2\nDimension 2\nVertices\n3\n0 0 0\n1 0 0\n0 1 0\nTriangles\n1\n1 2 3 0\nEnd\n";
+  test::write_file(dir / "nosol.mesh", mesh);
+  test::write_file(dir / "vector.mesh", mesh);
+  test::write_file(dir / "vector.sol", "MeshVersionFormatted 2\nDimension 2\nSolAtVertices\n3\n1 2\n1 0\n1 0\n1 0\nEnd\n");
   const std::string out_flag = command == "check" ? "" : " -o " + (dir / "out").string();
   const CliRun r = run_mfp(command + " " + path + out_flag, dir);
   ::testing::Test::RecordProperty("message_" + command, r.err.substr(0, r.err.find('\n')));
@@ -199,6 +203,9 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"unknown-variable", with_metric("metric: {h: \"0.1 + t\"}\n"), 6, "metric.h", "cannot parse"},
         BadCase{"missing-background", with_metric("metric: {background: nowhere.csv}\n"), 6, "metric.background", "cannot open"},
         BadCase{"malformed-background", with_metric("metric: {background: bad.csv}\n"), 2, "metric.background", "fields"},
+        BadCase{"medit-mesh-without-its-sol", with_metric("metric: {background: nosol.mesh}\n"), 6, "metric.background", "nosol.sol"},
+        BadCase{"medit-sol-not-a-metric", with_metric("metric: {background: vector.mesh}\n"), 5, "metric.background",
+                "a vector field is not a metric"},
         BadCase{"background-column-twice", with_metric("metric: {background: twice.csv}\n"), 1, "metric.background",
                 "the column 'x' twice (columns 1 and 4"},
         BadCase{"too-many-points", with_metric("metric: {h: 0.001}\ngenerator: {max_points: 1000}\n"), 7, "generator.max_points",
@@ -504,6 +511,25 @@ TEST(CliAdapt, SmallAdaptiveRunWritesLevelsAndAFallingConvergenceTable) {
       // The adaptive levels but the last carry the next level's metrics.
       EXPECT_EQ(std::filesystem::exists(d / "background.csv"), run == dir / "out" && level < 3) << d;
     }
+  // The next metrics also as Medit .mesh/.sol (MMG, BAMG, FreeFEM), which a case reads back
+  // as its background and which holds the same metrics as background.csv.
+  {
+    const auto level0 = dir / "out" / "level-00";
+    ASSERT_TRUE(std::filesystem::exists(level0 / "next.mesh"));
+    ASSERT_TRUE(std::filesystem::exists(level0 / "next.sol"));
+    const std::string mesh = slurp(level0 / "next.mesh");
+    EXPECT_EQ(mesh.rfind("MeshVersionFormatted 2\nDimension 2\nVertices\n", 0), 0u);
+    EXPECT_NE(mesh.find("\nTriangles\n"), std::string::npos);
+    // One line per node in both: background.csv has a header; next.sol five lines around its values.
+    const std::string sol = slurp(level0 / "next.sol"), csv = slurp(level0 / "background.csv");
+    EXPECT_EQ(std::count(sol.begin(), sol.end(), '\n') - 6, std::count(csv.begin(), csv.end(), '\n') - 1);
+    std::string text = small_lshape(1);
+    const auto metric = text.find("metric:");
+    text.replace(metric, text.find("\n", text.find("h:", metric)) - metric, "metric:\n  background: " + (level0 / "next.mesh").string());
+    const std::string from_mesh = test::write_file(dir / "from-mesh.yaml", text);
+    const CliRun g = run_mfp("generate " + from_mesh + " -o " + (dir / "from-mesh").string(), dir);
+    EXPECT_EQ(g.code, 0) << g.err;
+  }
   // levels.pvd: every level's cloud.vtu, in order, for ParaView.
   const std::string pvd = slurp(dir / "out" / "levels.pvd");
   for (int level = 0; level < 4; ++level)

@@ -126,11 +126,20 @@ def test_vtk_reads_cloud_vtu_with_the_clouds_values_and_the_metric_tensor(tmp_pa
     tensors = data.GetTensors()
     assert tensors.GetName() == "metric_tensor" and tensors.GetNumberOfComponents() == 9
     assert np.array_equal(vtk_to_numpy(tensors)[:, 4], np.array([float(r["m22"]) for r in rows]))
-    # A vertex per node, then the boundary as lines (the holes' too).
-    types = {grid.GetCellType(i) for i in range(grid.GetNumberOfCells())}
-    assert types == {vtk.VTK_VERTEX, vtk.VTK_LINE}
+    # A vertex per node, the boundary as lines (the holes' too: closed loops, one segment per
+    # boundary node), then the triangles, which cover the plate but not its holes.
+    types = [grid.GetCellType(i) for i in range(grid.GetNumberOfCells())]
     boundary = sum(1 for r in rows if r["kind"] != "interior")
-    assert grid.GetNumberOfCells() == len(rows) + boundary  # closed loops: one segment per boundary node
+    assert types[: len(rows)] == [vtk.VTK_VERTEX] * len(rows)
+    assert types[len(rows) : len(rows) + boundary] == [vtk.VTK_LINE] * boundary
+    assert set(types[len(rows) + boundary :]) == {vtk.VTK_TRIANGLE}
+    area = 0.0
+    for i in range(len(rows) + boundary, grid.GetNumberOfCells()):
+        a, b, c = (points[grid.GetCell(i).GetPointId(k), :2] for k in range(3))
+        area += 0.5 * ((b - a)[0] * (c - a)[1] - (b - a)[1] * (c - a)[0])
+    checked = cli("check", case_path("solver/poisson-holes.yaml")).stdout
+    expected = float(checked.split("area ")[1].split(";")[0])
+    assert abs(area - expected) < 1e-3 * expected
 
 
 def test_levels_pvd_names_every_levels_cloud(tmp_path):

@@ -1,6 +1,7 @@
 #include "mfp/io/metric_spec.hpp"
 
 #include "mfp/core/background_csv.hpp"
+#include "mfp/core/medit.hpp"
 
 #include <fstream>
 #include <functional>
@@ -75,7 +76,14 @@ Metric2 AnalyticMetricField::at(const core::Vec2& uv) const {
   return {};
 }
 
-std::unique_ptr<core::BackgroundMesh> read_background_csv(const std::string& path, const std::string& key) {
+std::unique_ptr<core::MetricField> read_background_csv(const std::string& path, const std::string& key) {
+  if (path.size() > 5 && path.ends_with(".mesh")) {
+    // A Medit mesh and, beside it, its .sol (the same name).
+    core::MeditMesh mesh = core::read_medit_mesh(path, key);
+    const std::string sol = path.substr(0, path.size() - 5) + ".sol";
+    std::vector<Metric2> ms = core::read_medit_sol(sol, key, mesh.vertices.size());
+    return std::make_unique<core::TriangleMetricField>(std::move(mesh.vertices), std::move(mesh.triangles), std::move(ms));
+  }
   std::vector<core::Vec2> pts;
   std::vector<Metric2> ms;
   core::read_background_points(path, key, pts, ms);

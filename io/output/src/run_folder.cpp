@@ -2,6 +2,8 @@
 
 #include "mfp/core/background_csv.hpp"
 #include "mfp/core/error.hpp"
+#include "mfp/core/medit.hpp"
+#include "mfp/io/triangulate.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -131,8 +133,17 @@ void RunFolder::forget_empty_run() {
 
 void RunFolder::write_level(const adapt::LevelResult& r, const LevelRecord& record, const std::string& title, const NodeColumns& columns) {
   OutputSet level(dir_ / level_folder(r.level));
-  add_cloud_files(level, r.cloud, r.quality, r.boundary, title, columns);
-  if (!r.next.empty()) level.add("background.csv", background_csv(r.cloud.uv, r.next));
+  const std::vector<std::array<int, 3>> triangles = triangulate_cloud(r.cloud, r.boundary);
+  add_cloud_files(level, r.cloud, r.quality, r.boundary, title, columns, "cloud.vtu", &triangles);
+  if (!r.next.empty()) {
+    level.add("background.csv", background_csv(r.cloud.uv, r.next));
+    // The same metrics for MMG, BAMG and FreeFEM: on the cloud's triangulation, with the
+    // boundary segments as edges.
+    std::vector<std::array<int, 2>> edges;
+    for (const core::BoundarySegment& s : r.boundary) edges.push_back({s.node0, s.node1});
+    level.add("next.mesh", core::medit_mesh_text(r.cloud.uv, triangles, edges));
+    level.add("next.sol", core::medit_sol_text(r.next));
+  }
   level.add("level.json", to_json(record).dump(2) + "\n");  // last: it marks the level complete
   level.commit();
 }

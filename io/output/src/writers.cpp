@@ -1,6 +1,7 @@
 #include "mfp/io/writers.hpp"
 
 #include "mfp/core/error.hpp"
+#include "mfp/io/triangulate.hpp"
 
 #include <algorithm>
 #include <bit>
@@ -143,21 +144,22 @@ class AppendedArrays {
 }  // namespace
 
 std::string cloud_vtu(const core::PointCloud& c, const generator::NodeQuality& q, const NodeColumns& extra,
-                      const std::vector<core::BoundarySegment>& boundary) {
+                      const std::vector<core::BoundarySegment>& boundary, const std::vector<std::array<int, 3>>& triangles) {
   static_assert(std::endian::native == std::endian::little, "the VTU writer writes the machine's bytes as little-endian");
-  const std::size_t n = c.size(), lines = boundary.size();
+  const std::size_t n = c.size(), lines = boundary.size(), cells = n + lines + triangles.size();
   std::ostringstream xml;
   AppendedArrays arrays;
   xml << "<?xml version=\"1.0\"?>\n"
       << "<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\"LittleEndian\" header_type=\"UInt64\" "
          "compressor=\"vtkZLibDataCompressor\">\n"
-      << "<UnstructuredGrid>\n<Piece NumberOfPoints=\"" << n << "\" NumberOfCells=\"" << n + lines << "\">\n<Points>\n";
+      << "<UnstructuredGrid>\n<Piece NumberOfPoints=\"" << n << "\" NumberOfCells=\"" << cells << "\">\n<Points>\n";
   std::vector<double> xyz;
   xyz.reserve(3 * n);
   for (const auto& p : c.xyz) xyz.insert(xyz.end(), {p.x(), p.y(), p.z()});
   arrays.add(xml, "Float64", "Points", 3, xyz);
-  // Cells: a vertex per node, then a line per boundary segment (so that the boundary, holes
-  // and cracks included, shows as curves).
+  // Cells: a vertex per node, a line per boundary segment (so that the boundary, holes and
+  // cracks included, shows as curves), then the triangles of the cloud's triangulation (so
+  // that ParaView's contours and colour maps fill the domain and respect its holes).
   std::vector<std::int64_t> connectivity, offsets;
   std::vector<std::uint8_t> types;
   for (std::size_t i = 0; i < n; ++i) {
@@ -169,6 +171,11 @@ std::string cloud_vtu(const core::PointCloud& c, const generator::NodeQuality& q
     connectivity.insert(connectivity.end(), {sgm.node0, sgm.node1});
     offsets.push_back(static_cast<std::int64_t>(connectivity.size()));
     types.push_back(3);  // VTK_LINE
+  }
+  for (const auto& t : triangles) {
+    connectivity.insert(connectivity.end(), {t[0], t[1], t[2]});
+    offsets.push_back(static_cast<std::int64_t>(connectivity.size()));
+    types.push_back(5);  // VTK_TRIANGLE
   }
   xml << "</Points>\n<Cells>\n";
   arrays.add(xml, "Int64", "connectivity", 1, connectivity);
@@ -198,10 +205,11 @@ std::string cloud_vtu(const core::PointCloud& c, const generator::NodeQuality& q
   }
   for (const auto& [name, values] : extra) arrays.add(xml, "Float64", name, 1, *values);
   xml << "</PointData>\n";
-  if (lines > 0) {
-    // Cell data for the line cells only would need a value per cell: kind 3 marks them.
-    std::vector<std::int32_t> cell_kind(n + lines, 3);
+  if (cells > n) {
+    // Which cells are which: the node's kind for vertex cells, 3 for boundary lines, 4 for triangles.
+    std::vector<std::int32_t> cell_kind(cells, 4);
     for (std::size_t i = 0; i < n; ++i) cell_kind[i] = static_cast<std::int32_t>(c.kind[i]);
+    for (std::size_t i = n; i < n + lines; ++i) cell_kind[i] = 3;
     xml << "<CellData>\n";
     arrays.add(xml, "Int32", "cell_kind", 1, cell_kind);
     xml << "</CellData>\n";
@@ -301,9 +309,9 @@ nlohmann::json quality_json(const generator::QualityStats& s) {
 
 void add_cloud_files(OutputSet& out, const core::PointCloud& cloud, const generator::NodeQuality& quality,
                      const std::vector<core::BoundarySegment>& boundary, const std::string& title, const NodeColumns& extra,
-                     const std::string& vtu_name) {
+                     const std::string& vtu_name, const std::vector<std::array<int, 3>>* triangles) {
   out.add("cloud.csv", cloud_csv(cloud, quality, extra));
-  out.add(vtu_name, cloud_vtu(cloud, quality, extra, boundary));
+  out.add(vtu_name, cloud_vtu(cloud, quality, extra, boundary, triangles ? *triangles : triangulate_cloud(cloud, boundary)));
   out.add("cloud.svg", cloud_svg(cloud, quality, boundary, title));
 }
 

@@ -8,6 +8,7 @@
 #include "mfp/core/metric.hpp"
 #include "mfp/core/types.hpp"
 
+#include <array>
 #include <memory>
 #include <string>
 #include <vector>
@@ -67,6 +68,30 @@ class SmoothBackgroundMesh final : public MetricField {
   BackgroundMesh mesh_;
   std::vector<Eigen::Matrix2d> logs_;
   std::size_t k_;
+};
+
+// A metric given at the vertices of a triangulation (a Medit .mesh with its .sol, the
+// format of MMG, BAMG and FreeFEM): inside a triangle, the log-Euclidean interpolation of
+// its vertices' metrics with the barycentric weights, exp(sum_k l_k log M_k); outside every
+// triangle, the metric of the nearest vertex.
+class TriangleMetricField final : public MetricField {
+ public:
+  TriangleMetricField(std::vector<Vec2> vertices, std::vector<std::array<int, 3>> triangles, std::vector<Metric2> metrics);
+  ~TriangleMetricField() override;
+  TriangleMetricField(const TriangleMetricField&) = delete;
+  TriangleMetricField& operator=(const TriangleMetricField&) = delete;
+  Metric2 at(const Vec2& uv) const override;
+
+ private:
+  std::vector<Vec2> vertices_;
+  std::vector<std::array<int, 3>> triangles_;
+  std::vector<Eigen::Matrix2d> logs_;
+  BackgroundMesh nearest_;
+  // A uniform grid over the triangles' bounds: each cell lists the triangles whose box meets it.
+  Box2 bounds_;
+  double cell_ = 1.0;
+  int nx_ = 1, ny_ = 1;
+  std::vector<int> cell_start_, items_;
 };
 
 // 3D metric fields, for surfaces (docs/algorithm.md, section 1: the surface metric is

@@ -45,8 +45,9 @@ class AnalyticMetricField3 final : public core::MetricField3 {
 // Reads a CSV with the header x,y,z,m11,m12,m13,m22,m23,m33 (a 3D background mesh).
 std::unique_ptr<core::BackgroundMesh3> read_background3_csv(const std::string& path, const std::string& key);
 
-// A 2D background CSV (x,y,m11,m12,m22; core::read_background_points) as a nearest-node
-// background mesh.
-std::unique_ptr<core::BackgroundMesh> read_background_csv(const std::string& path, const std::string& key);
+// A 2D background: a CSV (x,y,m11,m12,m22; core::read_background_points) as a nearest-node
+// background mesh, or a Medit .mesh with its .sol beside it (core/medit.hpp) as a metric
+// interpolated on the triangles (core::TriangleMetricField).
+std::unique_ptr<core::MetricField> read_background_csv(const std::string& path, const std::string& key);
 
 }  // namespace mfp::io

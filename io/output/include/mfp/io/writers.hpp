@@ -11,6 +11,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <array>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -52,11 +53,12 @@ using NodeColumns = std::vector<std::pair<std::string, const std::vector<double>
 std::string cloud_csv(const core::PointCloud& cloud, const generator::NodeQuality& quality, const NodeColumns& extra = {});
 // VTK XML unstructured grid of vertex cells with point data kind, metric, alpha, NC and the
 // extra columns.
-// A VTK XML unstructured grid with raw appended (binary) arrays: a vertex cell per node and a
-// line cell per boundary segment; point data kind, metric (3 components), metric_tensor
-// (3 x 3, the active tensors), alpha, NC, patch (surface models) and the extra columns.
+// A VTK XML unstructured grid with raw appended (binary, compressed) arrays: a vertex cell per
+// node, a line cell per boundary segment and the given triangles (triangulate.hpp); point data
+// kind, metric (3 components), metric_tensor (3 x 3, the active tensors), alpha, NC, patch
+// (surface models) and the extra columns.
 std::string cloud_vtu(const core::PointCloud& cloud, const generator::NodeQuality& quality, const NodeColumns& extra = {},
-                      const std::vector<core::BoundarySegment>& boundary = {});
+                      const std::vector<core::BoundarySegment>& boundary = {}, const std::vector<std::array<int, 3>>& triangles = {});
 // A ParaView collection (.pvd) of (time, file) datasets: the levels of an adaptive run.
 std::string pvd_series(const std::vector<std::pair<double, std::string>>& files);
 // cloud.svg: the boundary segments and the nodes, coloured by alpha.
@@ -65,9 +67,10 @@ std::string cloud_svg(const core::PointCloud& cloud, const generator::NodeQualit
 // The files of one cloud, added to `out`: cloud.csv, the VTU (`vtu_name`: cloud.vtu, or
 // solution.vtu for a solve) and cloud.svg titled `title`, with the extra columns in the
 // first two. Every command and every adaptive level writes its cloud through this.
+// `triangles`: the cloud's triangulation when the caller has it (else it is made here).
 void add_cloud_files(OutputSet& out, const core::PointCloud& cloud, const generator::NodeQuality& quality,
                      const std::vector<core::BoundarySegment>& boundary, const std::string& title, const NodeColumns& extra = {},
-                     const std::string& vtu_name = "cloud.vtu");
+                     const std::string& vtu_name = "cloud.vtu", const std::vector<std::array<int, 3>>* triangles = nullptr);
 inline void add_cloud_files(OutputSet& out, const generator::GeneratedCloud& g, const std::string& title, const NodeColumns& extra = {},
                             const std::string& vtu_name = "cloud.vtu") {
   add_cloud_files(out, g.cloud, g.quality, g.boundary, title, extra, vtu_name);
