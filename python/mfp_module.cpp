@@ -205,7 +205,7 @@ py::list adapt_case(const io::Case& given, const std::string& out_dir, bool resu
 
 }  // namespace mfp::python
 
-PYBIND11_MODULE(mfp, m) {
+PYBIND11_MODULE(_mfp, m) {
   using namespace mfp;
   using namespace mfp::python;
   m.doc() = "mfp: metric finite points (anisotropic point clouds, the finite point method, adaptive refinement)";
