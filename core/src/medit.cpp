@@ -81,7 +81,8 @@ MeditMesh read_medit_mesh(const std::string& path, const std::string& key) {
   MeditMesh mesh;
   int dimension = 0;
   // Sections skipped in a 2D mesh: their number of integers per record.
-  const std::map<std::string, int> skipped{{"Corners", 1}, {"RequiredVertices", 1}, {"Ridges", 1}, {"RequiredEdges", 1}, {"Quadrilaterals", 5}};
+  const std::map<std::string, int> skipped{
+      {"Corners", 1}, {"RequiredVertices", 1}, {"Ridges", 1}, {"RequiredEdges", 1}, {"Quadrilaterals", 5}};
   while (!w.done()) {
     const std::string section = w.word();
     if (section == "End") break;
@@ -104,7 +105,8 @@ MeditMesh read_medit_mesh(const std::string& path, const std::string& key) {
       if (nv == 0) w.fail(section + " before Vertices");
       for (long long i = 0; i < n; ++i) {
         std::array<int, 3> t{};
-        for (int k = 0; k < (triangles ? 3 : 2); ++k) t[static_cast<std::size_t>(k)] = static_cast<int>(w.integer(1, nv, "a vertex number") - 1);
+        for (int k = 0; k < (triangles ? 3 : 2); ++k)
+          t[static_cast<std::size_t>(k)] = static_cast<int>(w.integer(1, nv, "a vertex number") - 1);
         w.number();  // reference
         if (triangles) mesh.triangles.push_back(t);
         else mesh.edges.push_back({t[0], t[1]});
@@ -162,7 +164,8 @@ std::string medit_mesh_text(const std::vector<Vec2>& vertices, const std::vector
   std::string out = "MeshVersionFormatted 2\nDimension 2\nVertices\n" + std::to_string(vertices.size()) + "\n";
   for (const Vec2& v : vertices) out += number_text(v.x()) + " " + number_text(v.y()) + " 0\n";
   out += "Triangles\n" + std::to_string(triangles.size()) + "\n";
-  for (const auto& t : triangles) out += std::to_string(t[0] + 1) + " " + std::to_string(t[1] + 1) + " " + std::to_string(t[2] + 1) + " 0\n";
+  for (const auto& t : triangles)
+    out += std::to_string(t[0] + 1) + " " + std::to_string(t[1] + 1) + " " + std::to_string(t[2] + 1) + " 0\n";
   if (!edges.empty()) {
     out += "Edges\n" + std::to_string(edges.size()) + "\n";
     for (const auto& e : edges) out += std::to_string(e[0] + 1) + " " + std::to_string(e[1] + 1) + " 1\n";

@@ -64,7 +64,8 @@ std::vector<std::array<int, 3>> triangulate_cloud(const core::PointCloud& cloud,
   if (!cloud.patch.empty() || cloud.size() < 3) return out;
   std::vector<std::pair<Cdt::Point, VertexInfo>> points;
   points.reserve(cloud.size());
-  for (std::size_t i = 0; i < cloud.size(); ++i) points.emplace_back(Cdt::Point(cloud.uv[i].x(), cloud.uv[i].y()), VertexInfo{static_cast<int>(i)});
+  for (std::size_t i = 0; i < cloud.size(); ++i)
+    points.emplace_back(Cdt::Point(cloud.uv[i].x(), cloud.uv[i].y()), VertexInfo{static_cast<int>(i)});
   Cdt cdt;
   cdt.insert(points.begin(), points.end());
   std::vector<Cdt::Vertex_handle> handle(cloud.size());

@@ -32,7 +32,8 @@ std::string write_file(const std::filesystem::path& path, const std::string& tex
 const char* kSquareMesh =
     "MeshVersionFormatted 2\n# the unit square\nDimension 2\nVertices\n4\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n"
     "Triangles\n2\n1 2 3 0\n1 3 4 0\nEdges\n4\n1 2 1\n2 3 1\n3 4 1\n4 1 1\nCorners\n1\n1\nEnd\n";
-const char* kSquareSol = "MeshVersionFormatted 2\nDimension 2\nSolAtVertices\n4\n1 3\n100 0 100\n6.25 0 6.25\n6.25 0 6.25\n100 0 100\nEnd\n";
+const char* kSquareSol =
+    "MeshVersionFormatted 2\nDimension 2\nSolAtVertices\n4\n1 3\n100 0 100\n6.25 0 6.25\n6.25 0 6.25\n100 0 100\nEnd\n";
 
 TEST(Medit, ReadsAMeshAndItsTensorsAndInterpolatesOnTheTriangles) {
   const auto dir = temp_dir("medit");

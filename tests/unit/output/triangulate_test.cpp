@@ -28,8 +28,8 @@ TEST(Triangulate, CoversTheDomainLeavesHolesEmptyAndKeepsACracksFacesApart) {
   g.curves = {outer, hole, crack};
   g.loops = {{{0, false, {}}}, {{1, false, {}}}};
   g.cracks = {{2, false, {}}};
-  const generator::GeneratedCloud c = generator::generate(generator::Domain::build(g),
-                                                          core::UniformMetricField(core::Metric2::isotropic(0.04)), {});
+  const generator::GeneratedCloud c =
+      generator::generate(generator::Domain::build(g), core::UniformMetricField(core::Metric2::isotropic(0.04)), {});
   const auto triangles = triangulate_cloud(c.cloud, c.boundary);
   ASSERT_GT(triangles.size(), c.cloud.size());
   double area = 0.0, polygon_hole = 0.0;
@@ -42,16 +42,16 @@ TEST(Triangulate, CoversTheDomainLeavesHolesEmptyAndKeepsACracksFacesApart) {
     const Vec2 centre = (a + b + d) / 3.0;
     EXPECT_GT((centre - Vec2(0.7, 0.3)).norm(), 0.14) << "a triangle inside the hole";
     // Below and above the crack line, within the crack's length.
-    const bool below = std::min({a.y(), b.y(), d.y()}) < 0.5, above = std::max({a.y(), b.y(), d.y()}) > 0.5;
+    const bool below = std::min({a.y(), b.y(), d.y()})<0.5, above = std::max({a.y(), b.y(), d.y()})> 0.5;
     if (below && above && std::max({a.x(), b.x(), d.x()}) < 0.45) ++crossing_the_crack;
   }
   // The hole's discretised polygon: its nodes in order around the circle.
   std::vector<Vec2> ring;
   for (std::size_t i = 0; i < c.cloud.size(); ++i)
-    if (c.cloud.kind[i] != core::NodeKind::Interior && std::abs((c.cloud.uv[i] - Vec2(0.7, 0.3)).norm() - 0.15) < 1e-9) ring.push_back(c.cloud.uv[i]);
-  std::sort(ring.begin(), ring.end(), [](const Vec2& u, const Vec2& v) {
-    return std::atan2(u.y() - 0.3, u.x() - 0.7) < std::atan2(v.y() - 0.3, v.x() - 0.7);
-  });
+    if (c.cloud.kind[i] != core::NodeKind::Interior && std::abs((c.cloud.uv[i] - Vec2(0.7, 0.3)).norm() - 0.15) < 1e-9)
+      ring.push_back(c.cloud.uv[i]);
+  std::sort(ring.begin(), ring.end(),
+            [](const Vec2& u, const Vec2& v) { return std::atan2(u.y() - 0.3, u.x() - 0.7) < std::atan2(v.y() - 0.3, v.x() - 0.7); });
   for (std::size_t i = 0; i < ring.size(); ++i) {
     const Vec2 &u = ring[i], &v = ring[(i + 1) % ring.size()];
     polygon_hole += 0.5 * (u.x() * v.y() - u.y() * v.x());
