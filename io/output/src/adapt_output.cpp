@@ -186,15 +186,30 @@ std::string adapt_report_html(const std::string& case_name, const std::vector<Re
       PlotSeries e{run.label + " estimate", {}, true, 0};
       for (const auto& l : run.levels) e.xy.emplace_back(static_cast<double>(l.points), l.est_max);
       series.push_back(std::move(e));
+      PlotSeries rms{run.label + " err_rms", {}, true, 0};
+      for (const auto& l : run.levels) rms.xy.emplace_back(static_cast<double>(l.points), l.err_rms);
+      series.push_back(std::move(rms));
     }
+  }
+  // Reference slopes through the first run's last level, over its last four levels (those of
+  // the rate): N^-1 (second order's optimum for a max error in 2D) and N^-1.5.
+  if (!runs.empty() && runs.front().levels.size() >= 2) {
+    const auto& levels = runs.front().levels;
+    const auto& first = levels[levels.size() - std::min<std::size_t>(4, levels.size())];
+    const auto& last = levels.back();
+    const double n0 = static_cast<double>(first.points), n1 = static_cast<double>(last.points);
+    const double e1 = exact ? last.err_max : last.est_max;
+    for (const double rate : {1.0, 1.5})
+      series.push_back({rate == 1.0 ? "reference N^-1" : "reference N^-1.5", {{n0, e1 * std::pow(n0 / n1, -rate)}, {n1, e1}}, true, 0});
   }
   o << "<h2>Error against points</h2>\n"
     << loglog_svg(case_name + ": " + err_name, "points N", err_name, series)
     << "<p>Rates: least-squares slope of log(error) against log(N) over the last four levels "
-       "(error ~ N^-rate); dotted lines show the fits.</p>\n";
+       "(error ~ N^-rate); dotted lines show the fits; the reference lines N^-1 and N^-1.5 span the last four levels of "
+    << xml_escape(runs.empty() ? std::string() : runs.front().label) << ".</p>\n";
   for (const auto& run : runs) {
     o << "<h2>" << xml_escape(run.label)
-      << "</h2>\n<table><tr><th>level</th><th>points</th><th>err_max</th><th>err_rms</th>"
+      << "</h2>\n<div style=\"overflow-x:auto\"><table><tr><th>level</th><th>points</th><th>err_max</th><th>err_rms</th>"
          "<th>est_max</th><th>effectivity</th><th>alpha_1.1</th><th>mean NC_1.1</th><th>max h1/h2 next</th>"
          "<th>fit cost</th><th>fit iterations</th><th>t_generate</th><th>t_solve</th><th>t_estimate</th><th>t_fit</th>"
          "<th>t_total [s]</th></tr>\n";
@@ -217,7 +232,7 @@ std::string adapt_report_html(const std::string& case_name, const std::vector<Re
       o << "</td>" << q << "<td>" << (l.has_next && l.fit_ran ? sci(l.fit_final_cost) : "-") << "</td><td>"
         << (l.has_next && l.fit_ran ? std::to_string(l.fit_iterations) : "-") << "</td>" << times << "</tr>\n";
     }
-    o << "</table>\n";
+    o << "</table></div>\n";
     std::vector<std::string> rows;
     std::vector<std::vector<double>> alpha, nc;
     for (const auto& l : run.levels) {

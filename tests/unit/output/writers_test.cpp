@@ -175,6 +175,31 @@ TEST(LevelJson, RecordsWhetherTheFitRanAndReadsItBack) {
   EXPECT_EQ(adapt_report_html("c", {run}).find("1.250e+01"), std::string::npos);
 }
 
+// report.html's convergence plot carries the err_rms curve and the reference slopes N^-1 and
+// N^-1.5 through the last level, and its tables scroll instead of being cut off.
+TEST(Report, PlotsErrRmsAndReferenceSlopesAndTablesScroll) {
+  ReportRun run;
+  run.label = "adaptive";
+  for (int k = 0; k < 3; ++k) {
+    LevelRecord r;
+    r.level = k;
+    r.exact = true;
+    r.points = static_cast<std::size_t>(100 * (k + 1) * (k + 1));
+    r.err_max = 1e-2 / (k + 1);
+    r.err_rms = 1e-3 / (k + 1);
+    r.est_max = r.err_max;
+    run.levels.push_back(r);
+  }
+  const std::string html = adapt_report_html("c", {run});
+  EXPECT_NE(html.find("adaptive err_rms"), std::string::npos);
+  EXPECT_NE(html.find("reference N^-1<"), std::string::npos);
+  EXPECT_NE(html.find("reference N^-1.5"), std::string::npos);
+  EXPECT_NE(html.find("<div style=\"overflow-x:auto\"><table>"), std::string::npos);
+  // Without a second level there is no slope to draw.
+  run.levels.resize(1);
+  EXPECT_EQ(adapt_report_html("c", {run}).find("reference N^-1"), std::string::npos);
+}
+
 // level.json records the level's linear solve (solver, iterations, residual, processes) and
 // reads it back; a record of an earlier version without it reads as one process.
 TEST(LevelJson, RecordsTheLinearSolveAndItsProcesses) {
