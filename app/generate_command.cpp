@@ -2,6 +2,7 @@
 #include "commands.hpp"
 
 #include "mfp/core/error.hpp"
+#include "mfp/io/run_folder.hpp"
 #include "mfp/io/writers.hpp"
 #include "mfp/solver/processes.hpp"
 #include "mfp/solver/solver.hpp"
@@ -51,6 +52,8 @@ int run_solve(const std::string& path, const std::string& out_dir) {
   const io::Case c = io::read_case(path);
   if (!c.problem) throw InputError(c.ref("problem"), "mfp solve needs a problem section (see docs/case-files.md)");
   check_processes(c);
+  const std::string dir = out_dir.empty() ? c.output_dir : out_dir;
+  const io::FolderLock lock(dir);  // refuses a folder another run is writing into
   return io::located(c, [&] {
     log_generator_options(c);
     const io::GeneratedCase g = io::generate(c);
@@ -77,7 +80,6 @@ int run_solve(const std::string& path, const std::string& out_dir) {
       std::printf("errors: max %.3e (relative %.3e), rms %.3e (relative %.3e)\n", norms.max_abs, norms.max_rel, norms.rms_abs,
                   norms.rms_rel);
     }
-    const std::string dir = out_dir.empty() ? c.output_dir : out_dir;
     io::OutputSet out(dir);
     io::add_cloud_files(out, result, c.name + ": " + std::to_string(result.cloud.size()) + " points", columns, "solution.vtu");
     nlohmann::json summary;
@@ -110,6 +112,7 @@ Generated generate_and_write(const io::Case& c, const std::string& dir) {
 int run_generate(const std::string& path, const std::string& out_dir) {
   const io::Case c = io::read_case(path);
   const std::string dir = out_dir.empty() ? c.output_dir : out_dir;
+  const io::FolderLock lock(dir);  // refuses a folder another run is writing into
   const Generated g = generate_and_write(c, dir);
   std::printf("%s\n", g.brief.c_str());
   return 0;

@@ -1,6 +1,7 @@
 // The mfp command line: good runs write the documented files; every bad input gets one
 // line on stderr naming the file, line and key, exit code 2, and no output.
 #include "cli_support.hpp"
+#include "mfp/io/run_folder.hpp"
 #include "mfp/solver/options.hpp"
 #include "mfp/version.hpp"
 #include "support.hpp"
@@ -116,6 +117,31 @@ std::string bad_case_name(const ::testing::TestParamInfo<BadCase>& param_info) {
 
 // A metric that is fine over the area but asks for a billion nodes on one boundary curve:
 // the area estimate cannot see it, the boundary discretisation refuses before making them.
+// Two runs into one folder: while one holds it (an adaptive run, here the test itself through
+// the same lock), mfp generate and mfp solve are refused on one line with exit code 2 and the
+// folder's files are left as they were; once it is released they write.
+TEST(Cli, AFolderAnotherRunIsWritingIntoIsRefused) {
+  const auto dir = test::temp_dir("cli-folder-in-use");
+  const auto out = dir / "out";
+  std::filesystem::create_directories(out);
+  test::write_file(out / "cloud.csv", "the other run's file\n");
+  const std::string path = test::source_path("cases/solver/poisson-square.yaml");
+  {
+    const io::FolderLock held(out);
+    for (const char* command : {"generate", "solve"}) {
+      const CliRun r = run_mfp(std::string(command) + " " + path + " -o " + out.string(), dir);
+      EXPECT_EQ(r.code, 2) << command << ": " << r.err;
+      EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+      EXPECT_NE(r.err.find("--output: another mfp run is writing into this folder"), std::string::npos) << r.err;
+      EXPECT_EQ(slurp(out / "cloud.csv"), "the other run's file\n");
+      EXPECT_FALSE(std::filesystem::exists(out / "summary.json"));
+    }
+  }
+  const CliRun r = run_mfp("generate " + path + " -o " + out.string(), dir);
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_TRUE(std::filesystem::exists(out / "summary.json"));
+}
+
 TEST(Cli, RefusesABoundaryThatNeedsTooManyNodes) {
   const auto dir = test::temp_dir("cli-boundary-budget");
   const std::string path = test::write_file(dir / "case.yaml", with_metric("metric: {h: \"x == 0 ? 1e-9 : 0.1\"}\n"));

@@ -45,25 +45,36 @@ std::string RunFolder::fingerprint(const std::string& case_file) {
   return buf;
 }
 
-RunFolder::RunFolder(fs::path dir, std::string case_file, std::string case_name, std::string mode)
-    : dir_(std::move(dir)), case_file_(std::move(case_file)), case_name_(std::move(case_name)), mode_(std::move(mode)) {
+FolderLock::FolderLock(fs::path dir) : dir_(std::move(dir)) {
   if (!process_writes()) return;
   std::error_code ec;
   created_ = !fs::exists(dir_, ec);
   fs::create_directories(dir_, ec);
   if (ec) throw InputError({dir_.string(), 0, 0, "--output"}, "cannot create the output folder: " + ec.message());
-  lock_fd_ = ::open(dir_.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
-  if (lock_fd_ < 0) throw InputError({dir_.string(), 0, 0, "--output"}, "cannot open the output folder");
-  if (::flock(lock_fd_, LOCK_EX | LOCK_NB) != 0) {
-    ::close(lock_fd_);
-    lock_fd_ = -1;
+  fd_ = ::open(dir_.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (fd_ < 0) throw InputError({dir_.string(), 0, 0, "--output"}, "cannot open the output folder");
+  if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
+    ::close(fd_);
+    fd_ = -1;
     throw InputError({dir_.string(), 0, 0, "--output"}, "another mfp run is writing into this folder; wait for it or choose another -o");
   }
 }
 
-RunFolder::~RunFolder() {
-  if (lock_fd_ >= 0) ::close(lock_fd_);  // releases the lock
+FolderLock::~FolderLock() {
+  if (fd_ < 0) return;
+  std::error_code ec;
+  if (created_ && fs::is_empty(dir_, ec)) fs::remove(dir_, ec);
+  ::close(fd_);  // releases the lock
 }
+
+RunFolder::RunFolder(fs::path dir, std::string case_file, std::string case_name, std::string mode)
+    : dir_(std::move(dir)),
+      case_file_(std::move(case_file)),
+      case_name_(std::move(case_name)),
+      mode_(std::move(mode)),
+      lock_(std::make_unique<FolderLock>(dir_)) {}
+
+RunFolder::~RunFolder() = default;
 
 std::vector<LevelRecord> RunFolder::resumable_levels() const {
   std::vector<LevelRecord> out;
@@ -127,8 +138,7 @@ void RunFolder::start(int first_level) {
 void RunFolder::forget_empty_run() {
   if (!process_writes()) return;
   std::error_code ec;
-  fs::remove(dir_ / "run.json", ec);
-  if (created_ && fs::is_empty(dir_, ec)) fs::remove(dir_, ec);
+  fs::remove(dir_ / "run.json", ec);  // the folder itself, when this run made it, goes with the lock
 }
 
 void RunFolder::write_level(const adapt::LevelResult& r, const LevelRecord& record, const std::string& title, const NodeColumns& columns) {

@@ -16,6 +16,25 @@
 
 namespace mfp::io {
 
+// An output folder held by one run while it lives (flock on the folder): created when
+// missing, and a folder that another live run holds is refused (core::InputError at
+// --output: exit 2, one line, nothing touched). A folder this lock created and that is
+// still empty when it ends (the run failed before writing) is removed. Every command that
+// writes a folder holds one (mfp generate, solve, adapt).
+class FolderLock {
+ public:
+  explicit FolderLock(std::filesystem::path dir);
+  ~FolderLock();
+  FolderLock(const FolderLock&) = delete;
+  FolderLock& operator=(const FolderLock&) = delete;
+  bool created() const { return created_; }
+
+ private:
+  std::filesystem::path dir_;
+  int fd_ = -1;
+  bool created_ = false;  // the folder did not exist before
+};
+
 class RunFolder {
  public:
   // Creates dir when missing and locks it; a folder another live run holds is refused
@@ -53,8 +72,7 @@ class RunFolder {
  private:
   std::filesystem::path dir_;
   std::string case_file_, case_name_, mode_;
-  int lock_fd_ = -1;
-  bool created_ = false;  // the folder did not exist before this run
+  std::unique_ptr<FolderLock> lock_;
 };
 
 // convergence.csv read back (mfp compare): level, points, err_max, err_rms, est_max,
