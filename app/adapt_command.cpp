@@ -89,7 +89,10 @@ RunOutcome adapt_run(const io::Case& c, const solver::Problem& problem, adapt::A
   folder.start(in.first_level);
 
   Progress progress(flags.progress, label, options.levels);
-  in.on_phase = [&](int level, const char* name) { progress.phase(level, name); };
+  in.on_phase = [&](int level, const char* name) {
+    activity() = label + " level " + std::to_string(level) + ": " + name;
+    progress.phase(level, name);
+  };
   auto write_tables = [&] { folder.write_tables(out.levels, {{label, "", out.levels}}); };
   bool ran_a_level = false;
   auto on_level = [&](const adapt::LevelResult& r) {

@@ -25,6 +25,10 @@ Generated generate_and_write(const io::Case& c, const std::string& dir);
 // entries in name order.
 std::vector<std::string> case_files(const std::vector<std::string>& paths);
 
+// What the command is doing now ("generating the cloud", "solving", "adaptive level 3:
+// estimate"), for the one line that reports running out of memory (main.cpp).
+std::string& activity();
+
 // Refuses (core::InputError at solver.linear_solver) a choice that cannot run across this
 // run's processes: Eigen's iterative solver under mpirun -np K > 1.
 void check_processes(const io::Case& c);

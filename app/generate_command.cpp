@@ -27,6 +27,11 @@ void log_generator_options(const io::Case& c) {
 
 }  // namespace
 
+std::string& activity() {
+  static std::string now = "reading the case";
+  return now;
+}
+
 void check_processes(const io::Case& c) {
   const int ranks = solver::processes().size;
   if (ranks > 1 && c.solver.linear_solver == solver::LinearSolverKind::Iterative)
@@ -56,9 +61,11 @@ int run_solve(const std::string& path, const std::string& out_dir) {
   const io::FolderLock lock(dir);  // refuses a folder another run is writing into
   return io::located(c, [&] {
     log_generator_options(c);
+    activity() = "generating the cloud";
     const io::GeneratedCase g = io::generate(c);
     const generator::GeneratedCloud& result = g.result;
     std::printf("%s\n", result.summary.brief_report().c_str());
+    activity() = "solving (" + std::to_string(result.cloud.size()) + " nodes)";
     const solver::Problem problem = io::make_problem(c);
     spdlog::info("solver: stencil_size {}, basis {}", c.solver.stencil_size, solver::basis_name(c.solver.basis));
     const solver::Solution sol = solver::solve(result.cloud, problem, c.solver);
@@ -94,6 +101,7 @@ int run_solve(const std::string& path, const std::string& out_dir) {
 
 Generated generate_and_write(const io::Case& c, const std::string& dir) {
   log_generator_options(c);
+  activity() = "generating the cloud";
   const io::GeneratedCase g = io::generate(c);
   const generator::GeneratedCloud& r = g.result;
   std::string title = c.name + ": " + std::to_string(r.cloud.size()) + " points";

@@ -20,6 +20,7 @@
 #include <omp.h>
 
 #include <cstdio>
+#include <new>
 #include <string>
 #include <vector>
 
@@ -120,6 +121,13 @@ int main(int argc, char** argv) {
     if (*bench) return mfp::app::run_bench(bench_paths, out_dir, peer_dir);
   } catch (const InputError& e) {
     if (rank == 0) std::fprintf(stderr, "mfp: %s\n", e.what());  // every process refuses the same input
+    return 2;
+  } catch (const std::bad_alloc&) {
+    // The case asked for more than the machine has: one line naming what was being built.
+    std::fprintf(stderr,
+                 "mfp: %s: out of memory while %s; ask for fewer points (a coarser metric, generator.max_points, adapt.max_points; "
+                 "mfp check estimates the count)\n",
+                 mfp::core::printable(case_path).c_str(), mfp::app::activity().c_str());
     return 2;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "mfp: internal error: %s\n", mfp::core::printable(e.what()).c_str());

@@ -142,6 +142,30 @@ TEST(Cli, AFolderAnotherRunIsWritingIntoIsRefused) {
   EXPECT_TRUE(std::filesystem::exists(out / "summary.json"));
 }
 
+// A case that asks for more memory than there is (11 million points under a 1.5 GB address
+// space limit): one line naming the case and what was being built, exit 2, nothing written.
+TEST(Cli, RunningOutOfMemoryIsOneLineNamingWhatWasBeingBuilt) {
+#if defined(__SANITIZE_ADDRESS__)
+  GTEST_SKIP() << "AddressSanitizer reserves its shadow memory beyond any address-space limit";
+#else
+  const auto dir = test::temp_dir("cli-out-of-memory");
+  std::string t = slurp(test::source_path("cases/solver/poisson-square.yaml"));
+  t.replace(t.find("h: 0.02"), 7, "h: 0.0003");
+  t.replace(t.find("\noutput:"), 8, "\ngenerator: {max_points: 50000000}\noutput:");
+  const std::string path = test::write_file(dir / "huge.yaml", t);
+  const std::string out = (dir / "stdout.txt").string(), err = (dir / "stderr.txt").string();
+  const std::string cmd = "bash -c 'ulimit -v 1500000; exec " + std::string(MFP_BINARY) + " generate " + path + " -o " +
+                          (dir / "out").string() + "' >" + out + " 2>" + err;
+  const int status = std::system(cmd.c_str());
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 2);
+  const std::string message = slurp(err);
+  EXPECT_EQ(std::count(message.begin(), message.end(), '\n'), 1) << message;
+  EXPECT_NE(message.find("huge.yaml: out of memory while generating the cloud"), std::string::npos) << message;
+  EXPECT_FALSE(std::filesystem::exists(dir / "out"));
+#endif
+}
+
 TEST(Cli, RefusesABoundaryThatNeedsTooManyNodes) {
   const auto dir = test::temp_dir("cli-boundary-budget");
   const std::string path = test::write_file(dir / "case.yaml", with_metric("metric: {h: \"x == 0 ? 1e-9 : 0.1\"}\n"));
