@@ -240,11 +240,14 @@ int run_compare(const std::vector<std::string>& dirs, const std::string& plot_pa
       exact = exact && r.exact;
     }
     const std::string what = exact ? "max nodal error" : "estimated max nodal error";
-    const fs::path p(plot_path);
+    // -o names a folder, as for every other command (the plot is FOLDER/compare.svg); a name
+    // ending in .svg is the plot file itself.
+    fs::path p(plot_path);
+    if (p.extension() != ".svg") p /= "compare.svg";
     io::OutputSet plot(p.has_parent_path() ? p.parent_path() : fs::path("."));
     plot.add(p.filename().string(), io::loglog_svg("mfp compare: " + what + " against points", "points N", what, series));
     plot.commit();
-    std::printf("plot: %s\n", plot_path.c_str());
+    std::printf("plot: %s\n", p.string().c_str());
   }
   return 0;
 }

@@ -70,7 +70,9 @@ int main(int argc, char** argv) {
   CLI::App* compare = app.add_subcommand("compare", "convergence tables of mfp adapt runs side by side, with fitted rates");
   compare->add_option("dirs", compare_dirs, "output folders of mfp adapt")->required();
   std::string plot_path = "compare.svg";
-  compare->add_option("-o,--plot", plot_path, "the log-log plot of the runs (SVG; default compare.svg, '' for none)");
+  compare->add_option("-o,--output,--plot", plot_path,
+                      "folder for the log-log plot of the runs, FOLDER/compare.svg (a name ending in .svg: the plot file; "
+                      "default compare.svg here, '' for none)");
   std::vector<std::string> bench_paths;
   CLI::App* bench = app.add_subcommand(
       "bench", "run every case of the given folders or files: Table 2 for generator cases, adaptive against uniform for adaptive ones");

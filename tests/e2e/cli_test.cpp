@@ -623,6 +623,11 @@ TEST(CliAdapt, SmallAdaptiveRunWritesLevelsAndAFallingConvergenceTable) {
   EXPECT_NE(c.out.find("rate"), std::string::npos) << c.out;
   EXPECT_NE(c.out.find(std::to_string(static_cast<long>(points.back()))), std::string::npos) << c.out;
   EXPECT_NE(slurp(dir / "compare.svg").find("<polyline"), std::string::npos);
+  // -o as a folder, like every other command's: FOLDER/compare.svg.
+  const CliRun to_folder =
+      run_mfp("compare " + (dir / "out").string() + " " + (dir / "out" / "uniform").string() + " -o " + (dir / "plots").string(), dir);
+  EXPECT_EQ(to_folder.code, 0) << to_folder.err;
+  EXPECT_NE(slurp(dir / "plots" / "compare.svg").find("<polyline"), std::string::npos);
   const CliRun missing = run_mfp("compare " + (dir / "nowhere").string(), dir);
   EXPECT_EQ(missing.code, 2);
   EXPECT_EQ(std::count(missing.err.begin(), missing.err.end(), '\n'), 1) << missing.err;
