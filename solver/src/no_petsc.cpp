@@ -7,7 +7,6 @@
 namespace mfp::solver {
 
 Processes processes() { return {}; }
-bool petsc_built() { return false; }
 void start_processes() {}
 bool any_process(bool v) { return v; }
 

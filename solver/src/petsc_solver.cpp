@@ -67,8 +67,6 @@ Processes processes() {
   return p;
 }
 
-bool petsc_built() { return true; }
-
 void start_processes() {
   // Open MPI's and MPICH's launchers set these in every process they start.
   for (const char* var : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE", "PMIX_RANK"})
@@ -143,7 +141,7 @@ class PetscSolver final : public LinearSolver {
     for (int r = 0; r < n; ++r) ++count[static_cast<std::size_t>(part.size == 1 ? 0 : part.rank_of[static_cast<std::size_t>(r)])];
     std::vector<int> next(static_cast<std::size_t>(part.size), 0);
     for (int k = 1; k < part.size; ++k) next[k] = next[k - 1] + count[k - 1];
-    first_ = next[static_cast<std::size_t>(part.rank)];
+    const PetscInt first = next[static_cast<std::size_t>(part.rank)];
     index_.assign(static_cast<std::size_t>(n), 0);
     local_.clear();
     for (int r = 0; r < n; ++r) {
@@ -157,7 +155,7 @@ class PetscSolver final : public LinearSolver {
     for (std::size_t k = 0; k < local_.size(); ++k)
       for (Eigen::SparseMatrix<double, Eigen::RowMajor>::InnerIterator it(R, local_[k]); it; ++it) {
         const int col = index_[static_cast<std::size_t>(it.col())];
-        (col >= first_ && col < first_ + nlocal ? diagonal : off)[k]++;
+        (col >= first && col < first + nlocal ? diagonal : off)[k]++;
       }
     PetscCall(MatCreate(PETSC_COMM_WORLD, &A_));
     PetscCall(MatSetSizes(A_, nlocal, nlocal, n, n));
@@ -280,7 +278,6 @@ class PetscSolver final : public LinearSolver {
   PetscOptions options_ = nullptr;
   std::vector<PetscInt> index_;
   std::vector<int> local_;
-  PetscInt first_ = 0;
 };
 
 }  // namespace

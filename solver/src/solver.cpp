@@ -273,14 +273,12 @@ class Assembly {
     const Processes procs = processes();
     part.rank = procs.rank;
     part.size = procs.size;
-    first = static_cast<int>(static_cast<long long>(n_nodes) * procs.rank / procs.size);
-    last = static_cast<int>(static_cast<long long>(n_nodes) * (procs.rank + 1) / procs.size);
+    auto block_start = [&](int k) { return static_cast<int>(static_cast<long long>(n_nodes) * k / procs.size); };
+    first = block_start(procs.rank);
+    last = block_start(procs.rank + 1);
     if (procs.size > 1) {
       part.rank_of.assign(n_unknowns, 0);
-      for (int k = 0; k < procs.size; ++k)
-        for (int i = static_cast<int>(static_cast<long long>(n_nodes) * k / procs.size);
-             i < static_cast<int>(static_cast<long long>(n_nodes) * (k + 1) / procs.size); ++i)
-          part.rank_of[i] = k;
+      for (int k = 0; k < procs.size; ++k) std::fill(part.rank_of.begin() + block_start(k), part.rank_of.begin() + block_start(k + 1), k);
       for (std::size_t g = 0; g < ghost_owner.size(); ++g) part.rank_of[n_nodes + g] = part.rank_of[ghost_owner[g]];
     }
     // Coefficients at a ghost are those of its boundary node.

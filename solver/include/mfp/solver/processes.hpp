@@ -14,9 +14,6 @@ struct Processes {
 // This process's place in MPI_COMM_WORLD ({0, 1} when MPI is not running).
 Processes processes();
 
-// True when mfp is built with PETSc (solver.linear_solver: petsc).
-bool petsc_built();
-
 // Starts MPI and PETSc when the program was launched by mpirun (the launcher's environment
 // says so), so that processes() is known before anything runs; in a program started on its
 // own PETSc starts on first use instead. PETSc, once started, is finalised at exit.
