@@ -10,6 +10,7 @@ add_library(mfp_solver
   src/linear_solver.cpp
   src/shape_functions.cpp
   src/solver.cpp
+  src/source.cpp
   src/stencil.cpp)
 target_include_directories(mfp_solver PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> PRIVATE ${UMFPACK_INCLUDE_DIR})
 target_link_libraries(mfp_solver PUBLIC mfp_solver_types mfp_core PRIVATE OpenMP::OpenMP_CXX ${UMFPACK_LIBRARY})

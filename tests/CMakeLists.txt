@@ -60,7 +60,9 @@ mfp_test(e2e_test LINKS mfp_io mfp_solver mfp_generator mfp_core SOURCES
 add_dependencies(e2e_test mfp)
 
 mfp_test(solver_test LINKS mfp_solver SOURCES
-  unit/solver/shape_functions_test.cpp)
+  unit/solver/shape_functions_test.cpp
+  unit/solver/source_test.cpp)
+target_include_directories(solver_test PRIVATE ${PROJECT_SOURCE_DIR}/solver/src)
 
 mfp_test(adapt_test LINKS mfp_adapt SOURCES
   unit/adapt/metric_ops_test.cpp

@@ -6,6 +6,7 @@
 #include "mfp/solver/stencil.hpp"
 
 #include "linear_solver.hpp"
+#include "source.hpp"
 
 #include <Eigen/Sparse>
 
@@ -72,78 +73,6 @@ double upwind_function(double pe) {
   return 1.0 / std::tanh(pe) - 1.0 / pe;
 }
 
-// Sources with integrable singularities near nodes (f ~ d^-1/2 at distance d from a line,
-// as in Mitchell's interior line singularity): the point value at a node that falls near
-// the line is unbounded as d -> 0 and spoils the solution around it, where the mean of f
-// over the node's own scale stays bounded. At an interior node whose point value disagrees
-// with the mean over its metric disc of radius 0.25 (x_i + 0.25 M_i^(-1/2) xi, |xi| <= 1,
-// inside the domain: the generator keeps interior nodes 0.5 metric units from the
-// boundary) by more than a quarter of |mean| + |f(x_i)| + the median |f|, the source is
-// that mean, by a 48-point polar rule (4 Gauss radii x 12 angles). The test mean is a
-// seven-point rule of degree 3 (the centre, six points at radius sqrt(2/3)); for a smooth,
-// resolved f it differs from f(x_i) by (rho^2 / 8) Laplace(f), far below the threshold, so
-// the point value is kept (docs/solver.md, "Singular sources").
-struct SourceMean {
-  static constexpr double kRadius = 0.25;
-  const ScalarFunction& f;
-  Vec2 p;
-  core::Principal pr;
-  // f at a point of the disc; NaN where it is not finite (a sample point on the singularity).
-  double at(double r, double angle) const {
-    try {
-      const double v = f(p + kRadius * r * (pr.h1 * std::cos(angle) * pr.e1 + pr.h2 * std::sin(angle) * pr.e2));
-      return std::isfinite(v) ? v : std::numeric_limits<double>::quiet_NaN();
-    } catch (const InputError&) {
-      return std::numeric_limits<double>::quiet_NaN();
-    }
-  }
-  // NaN when a point is not finite (the polar rule then decides).
-  double seven(double centre) const {
-    double sum = 0.25 * centre;
-    const double r7 = std::sqrt(2.0 / 3.0);
-    for (int k = 0; k < 6; ++k) sum += at(r7, k * std::numbers::pi / 3.0) / 8.0;
-    return sum;
-  }
-  // The mean over the finite points (weights renormalised), or `otherwise` when none is.
-  double polar(double otherwise) const {
-    // Gauss-Legendre in r on [0, 1] with the area element 2 r dr, 12 equal angles.
-    static constexpr double kX[4] = {0.0694318442029737, 0.3300094782075719, 0.6699905217924281, 0.9305681557970263};
-    static constexpr double kW[4] = {0.1739274225687269, 0.3260725774312731, 0.3260725774312731, 0.1739274225687269};
-    double sum = 0.0, weight = 0.0;
-    for (int a = 0; a < 4; ++a)
-      for (int k = 0; k < 12; ++k) {
-        const double v = at(kX[a], (k + 0.5) * std::numbers::pi / 6.0);
-        if (std::isnan(v)) continue;
-        const double w = 2.0 * kW[a] * kX[a] / 12.0;
-        sum += w * v;
-        weight += w;
-      }
-    return weight > 0.0 ? sum / weight : otherwise;
-  }
-};
-
-// Replaces the point values of the source at interior nodes by their disc means where the two
-// disagree (SourceMean); returns the number of nodes changed.
-std::size_t regularise_source(const core::PointCloud& cloud, const ScalarFunction& f, std::vector<double>& values) {
-  std::vector<double> magnitudes;
-  for (std::size_t i = 0; i < cloud.size(); ++i)
-    if (cloud.kind[i] == NodeKind::Interior) magnitudes.push_back(std::abs(values[i]));
-  if (magnitudes.empty()) return 0;
-  std::nth_element(magnitudes.begin(), magnitudes.begin() + magnitudes.size() / 2, magnitudes.end());
-  const double median = magnitudes[magnitudes.size() / 2];
-  std::size_t changed = 0;
-  for (std::size_t i = 0; i < cloud.size(); ++i) {
-    if (cloud.kind[i] != NodeKind::Interior) continue;
-    const SourceMean mean{f, cloud.uv[i], cloud.metric[i].principal()};
-    const double seven = mean.seven(values[i]);
-    if (std::isnan(seven) || std::abs(seven - values[i]) > 0.25 * (std::abs(seven) + std::abs(values[i]) + median)) {
-      values[i] = mean.polar(values[i]);
-      ++changed;
-    }
-  }
-  return changed;
-}
-
 // The condition a node carries: none (an interior node, the PDE only) or its curve's.
 enum class NodeBc : unsigned char { Interior, Dirichlet, Neumann, Robin };
 
@@ -152,9 +81,12 @@ constexpr NodeBc node_bc(BcType t) {
 }
 
 struct NodeData {
-  std::vector<double> k, ax, ay, c, f, g, alpha;
+  std::vector<double> k, ax, ay, c, g, alpha;
+  // The source: what the PDE rows collocate (load) and what the defect compares with
+  // (detail::NodeSources).
+  std::vector<double> load, f;
   std::vector<NodeBc> bc;
-  std::size_t source_means = 0;  // interior nodes whose source is its disc mean (SourceMean)
+  std::size_t unresolved_sources = 0;  // interior nodes where f is not resolved at their scale
 };
 
 // The problem at the nodes. k is sampled everywhere (its gradient enters the PDE rows); the
@@ -163,7 +95,8 @@ struct NodeData {
 // of its neighbours, and may be non-finite there (a source singular on a Dirichlet boundary,
 // as in Mitchell's boundary line singularity): it is then marked NaN, and only a row that
 // needs it refuses (assemble_rows).
-NodeData sample_problem(const core::PointCloud& cloud, const Problem& problem) {
+// The source then becomes the node's load (detail::node_sources).
+NodeData sample_problem(const core::PointCloud& cloud, const Problem& problem, const StencilBuilder& stencils, SourceRule rule) {
   const std::size_t n = cloud.size();
   NodeData d;
   for (auto* v : {&d.k, &d.ax, &d.ay, &d.c, &d.f, &d.g, &d.alpha}) v->assign(n, 0.0);
@@ -214,7 +147,10 @@ NodeData sample_problem(const core::PointCloud& cloud, const Problem& problem) {
     throw InputError(problem.where.child("boundary"),
                      "only Neumann conditions and no reaction: the solution is defined up to a constant; "
                      "give a Dirichlet or Robin condition on some curve");
-  if (problem.source) d.source_means = regularise_source(cloud, problem.source, d.f);
+  detail::NodeSources sources = detail::node_sources(cloud, stencils, problem.source, d.f, rule);
+  d.load = std::move(sources.load);
+  d.f = std::move(sources.defect);
+  d.unresolved_sources = sources.unresolved;
   return d;
 }
 
@@ -247,10 +183,16 @@ class Assembly {
 
   // The coefficients, sources and conditions at every node (`given`: already sampled for
   // this cloud and problem, by an earlier assembly).
-  void sample(const NodeData* given) {
+  // for_defect: the rows take the defect's source instead of the load (NodeData).
+  void sample(const NodeData* given, bool for_defect) {
     Stopwatch clock;
-    d = given ? *given : sample_problem(cloud, problem);
-    s.source_means = d.source_means;
+    builder.emplace(cloud);
+    s.times.add("stencils", clock.seconds());
+    clock.restart();
+    d = given ? *given : sample_problem(cloud, problem, *builder, options.source);
+    if (for_defect) d.load = d.f;
+    s.source_means = d.unresolved_sources;
+    s.source = options.source;
     s.times.add("coefficients", clock.seconds());
   }
 
@@ -288,13 +230,12 @@ class Assembly {
       return out_v;
     };
     k_all = extend(d.k);
-    f_all = extend(d.f);
+    f_all = extend(d.load);
   }
 
   // Every node's stencil in its own metric (the ghost, when it has one, second).
   void build_stencils() {
     Stopwatch clock;
-    builder.emplace(cloud);
     stencils.assign(n_nodes, {});
 #pragma omp parallel for schedule(dynamic, 256)
     for (int i = first; i < last; ++i) stencils[i] = stencil_of(i, options.stencil_size, cloud.metric[i]);
@@ -409,7 +350,7 @@ class Assembly {
         const double bx = d.ax[i] - kx, by = d.ay[i] - ky;
         for (int j = 0; j < n; ++j) coef[j] = -d.k[i] * (W(kDxx, j) + W(kDyy, j)) + bx * W(kDx, j) + by * W(kDy, j);
         coef[0] += d.c[i];
-        b = d.f[i];
+        b = d.load[i];
         const double speed = std::hypot(d.ax[i], d.ay[i]);
         if (options.stabilization == Stabilization::Fic && speed > 0.0) {
           // FIC streamline term: tau a . grad(residual), with the convective part of the
@@ -597,7 +538,7 @@ class Assembly {
 // marked in System::failed). `sampled`: the problem at the nodes from an earlier assembly of
 // the same cloud and problem (the defect's), so that the expressions are evaluated once.
 bool assemble(const core::PointCloud& cloud, const Problem& problem, const SolverOptions& options, SolveSummary& s, System& sys,
-              bool tolerate_failed, const NodeData* sampled = nullptr) {
+              bool tolerate_failed, const NodeData* sampled = nullptr, bool for_defect = false) {
   const std::string invalid = options.validate();
   MFP_CHECK(invalid.empty(), "SolverOptions: " + invalid);
   s.nodes = cloud.size();
@@ -605,7 +546,7 @@ bool assemble(const core::PointCloud& cloud, const Problem& problem, const Solve
   s.threads = omp_get_max_threads();
 #endif
   Assembly a(cloud, problem, options, s);
-  a.sample(sampled);
+  a.sample(sampled, for_defect);
   a.add_ghosts();
   a.build_stencils();
   a.choose_weights();
@@ -662,7 +603,7 @@ EstimatedSolution solve_and_estimate(const core::PointCloud& cloud, const Proble
   h.stabilization = Stabilization::None;  // the PDE itself: the stabilisation's own error counts
   System sys3;
   SolveSummary s3;
-  if (!assemble(cloud, problem, h, s3, sys3, true, &sys.data)) {
+  if (!assemble(cloud, problem, h, s3, sys3, true, &sys.data, true)) {
     out.message = s3.message;
     return out;
   }

@@ -41,6 +41,10 @@ StencilBuilder::StencilBuilder(const core::PointCloud& cloud)
 
 StencilBuilder::~StencilBuilder() = default;
 
+double StencilBuilder::boundary_distance(const Vec2& p, const core::Metric2& m, double radius) const {
+  return impl_->segments.metric_distance(p, m, radius);
+}
+
 std::vector<int> StencilBuilder::build(int i, int n, const core::Metric2& m) const {
   const Vec2 p = cloud_.uv[i];
   const Eigen::Matrix2d L = m.sqrt().matrix();

@@ -431,6 +431,8 @@ INSTANTIATE_TEST_SUITE_P(
                 "must be in [17, 60] for this basis"},
         BadCase{"unknown-linear-solver", solve_case(kGoodProblem, "solver: {linear_solver: cg}\n"), 15, "solver.linear_solver",
                 "one of auto, direct, iterative, petsc"},
+        BadCase{"unknown-source-rule", solve_case(kGoodProblem, "solver: {source: average}\n"), 15, "solver.source",
+                "unknown source 'average'; one of mean, point"},
         // PETSc reads its options when the solver is set up: an option it refuses is bad input too.
         kPetscBuilt ? BadCase{"petsc-option-refused",
                               solve_case(kGoodProblem, "solver: {linear_solver: petsc, petsc_options: \"-ksp_type nonsense\"}\n"), 15,
@@ -514,6 +516,7 @@ TEST(CliSolve, ASourceSingularOnTheDirichletBoundaryIsSolved) {
 // The interior line singularity (f ~ d^-1/2 next to a line through the domain): the
 // uniform runs converge, monotonically (the point value of f at a node near the line gave
 // a max error of 3e5 at h = 0.1); the nodes whose source is its disc mean are reported.
+// (docs/solver.md, "The source at the nodes".)
 TEST(CliSolve, AnInteriorLineSingularityConvergesUniformly) {
   const auto dir = test::temp_dir("cli-solve-interior-line");
   const std::string text = slurp(test::source_path("cases/benchmarks/interior-line.yaml"));
@@ -532,6 +535,45 @@ TEST(CliSolve, AnInteriorLineSingularityConvergesUniformly) {
   EXPECT_LT(errs[0], 0.05);
   EXPECT_LT(errs[1], errs[0]);
   EXPECT_LT(errs[2], errs[1]);
+}
+
+// Solves `case_name` of cases/benchmarks at spacing h with solver.source `rule`; returns the
+// max error and summary.json.
+std::pair<double, std::string> benchmark_solve(const std::string& case_name, const std::string& h, const std::string& rule,
+                                               const std::filesystem::path& dir) {
+  std::string t = slurp(test::source_path("cases/benchmarks/" + case_name + ".yaml"));
+  const auto at = t.find("\n  h: ");
+  t.replace(at + 6, t.find('\n', at + 1) - at - 6, h);
+  t += "solver:\n  source: " + rule + "\n";
+  const std::string path = test::write_file(dir / (case_name + "-" + rule + ".yaml"), t);
+  const auto out = dir / (case_name + "-" + rule);
+  const CliRun r = run_mfp("solve " + path + " -o " + out.string(), dir);
+  EXPECT_EQ(r.code, 0) << r.err;
+  const std::string err = field_after(r.out, "errors: max ");
+  EXPECT_FALSE(err.empty()) << r.out;
+  return {err.empty() ? INFINITY : std::stod(err), slurp(out / "summary.json")};
+}
+
+// A wave front of width 1e-3 on a cloud of spacing 0.05: the point values of its source (up
+// to 1e6 at the nodes that fall inside it) gave a max error of 38.9 for a solution within
+// [-pi/2, pi/2]; the nodes where the source is not resolved take its hat mean.
+TEST(CliSolve, AnUnresolvedSourceIsFilteredAtTheNodesScale) {
+  const auto dir = test::temp_dir("cli-solve-steep-front");
+  const auto [err, summary] = benchmark_solve("wave-front-steep", "0.05", "point", dir);
+  EXPECT_LT(err, 5.0);
+  EXPECT_NE(summary.find("\"source\": \"point\""), std::string::npos) << summary;
+  EXPECT_EQ(summary.find("\"source_means\": 0,"), std::string::npos) << summary;
+}
+
+// solver.source: mean (the hat mean at every interior node) is the more accurate scheme on a
+// uniform cloud: on the analytic benchmark at h = 0.0125 it measured 1.44e-3 with point values
+// and 4.7e-4 with means.
+TEST(CliSolve, TheHatMeanSourceIsMoreAccurateOnAUniformCloud) {
+  const auto dir = test::temp_dir("cli-solve-source-mean");
+  const auto [point, point_summary] = benchmark_solve("analytic", "0.0125", "point", dir);
+  const auto [mean, mean_summary] = benchmark_solve("analytic", "0.0125", "mean", dir);
+  EXPECT_LT(mean, 0.5 * point);
+  EXPECT_NE(mean_summary.find("\"source\": \"mean\""), std::string::npos) << mean_summary;
 }
 
 TEST(CliSolve, SameResultsOnOneAndTwoThreads) {

@@ -348,7 +348,7 @@ class CaseReader {
   void read_solver(const YAML::Node& g) {
     yaml_.expect_map(g, "solver",
                      {"stencil_size", "basis", "linear_solver", "stabilization", "max_condition", "tolerance", "max_iterations",
-                      "direct_limit", "crosswind", "ilut_drop", "ilut_fill", "weight_width", "petsc_options"});
+                      "direct_limit", "crosswind", "ilut_drop", "ilut_fill", "weight_width", "petsc_options", "source"});
     note(g, "solver");
     solver::SolverOptions& o = case_.solver;
     auto choice = [&](const char* k, std::initializer_list<const char*> names) -> int {
@@ -370,6 +370,7 @@ class CaseReader {
     o.petsc_options_where = yaml_.ref(g["petsc_options"] ? g["petsc_options"] : g, "solver.petsc_options");
     if (g["stabilization"])
       o.stabilization = choice("stabilization", {"fic", "none"}) == 0 ? solver::Stabilization::Fic : solver::Stabilization::None;
+    if (g["source"]) o.source = choice("source", {"mean", "point"}) == 0 ? solver::SourceRule::Mean : solver::SourceRule::Point;
     if (g["stencil_size"]) o.stencil_size = yaml_.small_integer(g["stencil_size"], "solver.stencil_size");
     if (g["max_iterations"]) o.max_iterations = yaml_.small_integer(g["max_iterations"], "solver.max_iterations");
     if (g["direct_limit"])

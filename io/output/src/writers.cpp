@@ -375,6 +375,7 @@ nlohmann::json solve_summary_json(const solver::SolveSummary& s, const solver::E
                    {"reweighted", s.stencils_reweighted},
                    {"nonpositive", s.stencils_nonpositive}};
   j["stabilization"] = {{"nodes", s.stabilized_nodes}, {"max_peclet", s.max_peclet}};
+  j["source"] = s.source == solver::SourceRule::Mean ? "mean" : "point";
   j["source_means"] = s.source_means;
   j["linear_solver"] = {{"name", s.linear_solver}, {"nonzeros", s.nonzeros},   {"iterations", s.iterations},
                         {"residual", s.residual},  {"converged", s.converged}, {"message", s.message}};

@@ -22,6 +22,10 @@ constexpr const char* basis_name(Basis b) { return b == Basis::Quadratic ? "quad
 // the PETSC_OPTIONS environment variable.
 enum class LinearSolverKind { Auto, Direct, Iterative, Petsc };
 enum class Stabilization { Fic, None };
+// The source a PDE row collocates (docs/solver.md, "The source at the nodes"): Mean, the
+// hat-weighted mean of f over the node's metric disc (the load of a linear finite element
+// per unit hat); Point, f at the node (where f is resolved at the node's scale).
+enum class SourceRule { Mean, Point };
 
 // Whether this mfp is built with PETSc (CMake option MFP_PETSC; set for every module that
 // links the solver's types).
@@ -43,6 +47,7 @@ struct SolverOptions {
   std::string petsc_options;
   core::SourceRef petsc_options_where;  // where they were given, for PETSc's refusal of them
   Stabilization stabilization = Stabilization::Fic;
+  SourceRule source = SourceRule::Point;
   // Crosswind diffusion, as a fraction of the streamline one (FIC only).
   double crosswind = 0.25;  // in [0, 1]
   // A stencil whose scaled least-squares matrix has a larger condition number is enlarged

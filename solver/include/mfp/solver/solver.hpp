@@ -34,8 +34,9 @@ struct SolveSummary {
   double max_condition = 0.0;
   std::size_t stabilized_nodes = 0;  // nodes where the FIC term is active (Peclet > 0.01)
   double max_peclet = 0.0;
-  std::size_t ghost_nodes = 0;   // one per node with a Neumann or Robin condition
-  std::size_t source_means = 0;  // interior nodes whose source is its disc mean (a singular f nearby)
+  std::size_t ghost_nodes = 0;           // one per node with a Neumann or Robin condition
+  SourceRule source = SourceRule::Mean;  // what the PDE rows collocate (SolverOptions::source)
+  std::size_t source_means = 0;          // interior nodes where f is not resolved at their scale (adaptive means)
   // Linear solve.
   std::string linear_solver;
   std::size_t nonzeros = 0;

@@ -27,6 +27,9 @@ class StencilBuilder {
   // The same in another metric (the solver's fallback for nodes whose own metric does not
   // match their neighbourhood).
   std::vector<int> build(int i, int n, const core::Metric2& metric) const;
+  // The metric distance (in m) from p to the nearest boundary or crack segment, or +infinity
+  // when none is within `radius` metric units. Thread-safe.
+  double boundary_distance(const core::Vec2& p, const core::Metric2& m, double radius) const;
 
  private:
   struct Impl;
