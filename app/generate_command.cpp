@@ -58,7 +58,7 @@ int run_solve(const std::string& path, const std::string& out_dir) {
   if (!c.problem) throw InputError(c.ref("problem"), "mfp solve needs a problem section (see docs/case-files.md)");
   check_processes(c);
   const std::string dir = out_dir.empty() ? c.output_dir : out_dir;
-  const io::FolderLock lock(dir);  // refuses a folder another run is writing into
+  const io::FolderLock lock(dir, c.file);  // refuses a folder another run is writing into, or another case's
   return io::located(c, [&] {
     log_generator_options(c);
     activity() = "generating the cloud";
@@ -94,12 +94,13 @@ int run_solve(const std::string& path, const std::string& out_dir) {
     summary["generator"] = io::generator_summary_json(result, c.name);
     summary["solve"] = io::solve_summary_json(sol.summary, exact.empty() ? nullptr : &norms);
     out.add("summary.json", summary.dump(2) + "\n");
-    out.commit();
+    lock.commit(out);
     return 0;
   });
 }
 
 Generated generate_and_write(const io::Case& c, const std::string& dir) {
+  const io::FolderLock lock(dir, c.file);  // refuses a folder another run is writing into, or another case's
   log_generator_options(c);
   activity() = "generating the cloud";
   const io::GeneratedCase g = io::generate(c);
@@ -109,7 +110,7 @@ Generated generate_and_write(const io::Case& c, const std::string& dir) {
   io::OutputSet out(dir);
   io::add_cloud_files(out, r, title);
   out.add("summary.json", io::generator_summary_json(r, c.name, g.patches).dump(2) + "\n");
-  out.commit();
+  lock.commit(out);
   for (const auto& p : g.patches)
     spdlog::info("patch {}: {} nodes ({} interior), alpha_1.1 {:.3f}, NC in [2,6] {:.1f}%, {:.2f} s", p.id, p.nodes, p.interior,
                  p.quality.alpha_r, 100.0 * p.quality.fraction_nc_2_6, p.seconds);
@@ -120,7 +121,6 @@ Generated generate_and_write(const io::Case& c, const std::string& dir) {
 int run_generate(const std::string& path, const std::string& out_dir) {
   const io::Case c = io::read_case(path);
   const std::string dir = out_dir.empty() ? c.output_dir : out_dir;
-  const io::FolderLock lock(dir);  // refuses a folder another run is writing into
   const Generated g = generate_and_write(c, dir);
   std::printf("%s\n", g.brief.c_str());
   return 0;

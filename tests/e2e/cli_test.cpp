@@ -127,7 +127,7 @@ TEST(Cli, AFolderAnotherRunIsWritingIntoIsRefused) {
   test::write_file(out / "cloud.csv", "the other run's file\n");
   const std::string path = test::source_path("cases/solver/poisson-square.yaml");
   {
-    const io::FolderLock held(out);
+    const io::FolderLock held(out, path);
     for (const char* command : {"generate", "solve"}) {
       const CliRun r = run_mfp(std::string(command) + " " + path + " -o " + out.string(), dir);
       EXPECT_EQ(r.code, 2) << command << ": " << r.err;
@@ -140,6 +140,46 @@ TEST(Cli, AFolderAnotherRunIsWritingIntoIsRefused) {
   const CliRun r = run_mfp("generate " + path + " -o " + out.string(), dir);
   EXPECT_EQ(r.code, 0) << r.err;
   EXPECT_TRUE(std::filesystem::exists(out / "summary.json"));
+}
+
+// Two runs of different case files into one folder, one after the other: the second is
+// refused on one line (exit 2) and the first's files are intact; a run of the same case file
+// replaces them, and removes what its command does not write (no solution.vtu of a solve
+// beside a later generate's cloud; no cloud.csv of a solve beside an adaptive run).
+TEST(Cli, AFolderHoldingAnotherCasesResultsIsRefused) {
+  const auto dir = test::temp_dir("cli-folder-other-case");
+  const auto out = dir / "out";
+  const std::string square = test::source_path("cases/solver/poisson-square.yaml");
+  const std::string lshape = test::write_file(dir / "lshape.yaml", small_lshape(2));
+  ASSERT_EQ(run_mfp("solve " + square + " -o " + out.string(), dir).code, 0);
+  const std::string cloud = slurp(out / "cloud.csv"), summary = slurp(out / "summary.json");
+  for (const char* command : {"generate", "solve", "adapt"}) {
+    const CliRun r = run_mfp(std::string(command) + " " + lshape + " -o " + out.string(), dir);
+    EXPECT_EQ(r.code, 2) << command << ": " << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_NE(r.err.find("--output: this folder holds the results of another case file ("), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("poisson-square.yaml)"), std::string::npos) << r.err;
+    EXPECT_EQ(slurp(out / "cloud.csv"), cloud);
+    EXPECT_EQ(slurp(out / "summary.json"), summary);
+    EXPECT_FALSE(std::filesystem::exists(out / "run.json"));
+  }
+  // The same case file: generate replaces the solve's files and leaves no solution.vtu.
+  ASSERT_TRUE(std::filesystem::exists(out / "solution.vtu"));
+  ASSERT_EQ(run_mfp("generate " + square + " -o " + out.string(), dir).code, 0);
+  EXPECT_FALSE(std::filesystem::exists(out / "solution.vtu"));
+  EXPECT_TRUE(std::filesystem::exists(out / "cloud.vtu"));
+  EXPECT_EQ(slurp(out / "summary.json").find("\"solve\""), std::string::npos);
+  // Another folder: the adaptive run of the L-shape, then a solve of it there.
+  const auto run = dir / "run";
+  ASSERT_EQ(run_mfp("solve " + lshape + " -o " + run.string(), dir).code, 0);
+  ASSERT_EQ(run_mfp("adapt " + lshape + " -o " + run.string(), dir).code, 0);
+  EXPECT_FALSE(std::filesystem::exists(run / "cloud.csv"));
+  EXPECT_FALSE(std::filesystem::exists(run / "summary.json"));
+  EXPECT_TRUE(std::filesystem::exists(run / "level-01" / "cloud.csv"));
+  ASSERT_EQ(run_mfp("solve " + lshape + " -o " + run.string(), dir).code, 0);
+  EXPECT_FALSE(std::filesystem::exists(run / "run.json"));
+  EXPECT_FALSE(std::filesystem::exists(run / "level-00"));
+  EXPECT_FALSE(std::filesystem::exists(run / "convergence.csv"));
 }
 
 // A case that asks for more memory than there is (11 million points under a 1.5 GB address

@@ -45,7 +45,25 @@ std::string RunFolder::fingerprint(const std::string& case_file) {
   return buf;
 }
 
-FolderLock::FolderLock(fs::path dir) : dir_(std::move(dir)) {
+namespace {
+
+// The files mfp generate and solve write at the top of a folder, and those of an adaptive run.
+constexpr const char* kCloudOutputs[] = {"cloud.csv", "cloud.vtu", "cloud.svg", "solution.vtu", "summary.json"};
+constexpr const char* kRunOutputs[] = {"run.json", "convergence.csv", "report.html", "levels.pvd"};
+
+bool is_level_folder(const std::string& name) {
+  return name.rfind("level-", 0) == 0 && name.size() > 6 && std::all_of(name.begin() + 6, name.end(), ::isdigit);
+}
+
+std::string canonical(const std::string& file) {
+  std::error_code ec;
+  const fs::path p = fs::weakly_canonical(fs::absolute(file, ec), ec);
+  return ec ? file : p.string();
+}
+
+}  // namespace
+
+FolderLock::FolderLock(fs::path dir, const std::string& case_file) : dir_(std::move(dir)), case_file_(canonical(case_file)) {
   if (!process_writes()) return;
   std::error_code ec;
   created_ = !fs::exists(dir_, ec);
@@ -58,6 +76,43 @@ FolderLock::FolderLock(fs::path dir) : dir_(std::move(dir)) {
     fd_ = -1;
     throw InputError({dir_.string(), 0, 0, "--output"}, "another mfp run is writing into this folder; wait for it or choose another -o");
   }
+  // The case whose results the folder holds (none: a new folder, or one from before the record).
+  std::ifstream marker(dir_ / kCaseMarker, std::ios::binary);
+  std::string owner;
+  if (marker && std::getline(marker, owner) && !owner.empty() && owner != case_file_) {
+    ::close(fd_);
+    fd_ = -1;
+    throw InputError({dir_.string(), 0, 0, "--output"}, "this folder holds the results of another case file (" + core::printable(owner) +
+                                                            "); choose another -o, or remove the folder");
+  }
+  marked_ = !owner.empty();
+}
+
+void FolderLock::commit(OutputSet& results) const {
+  results.add(kCaseMarker, case_file_ + "\n");
+  results.commit();
+  if (!process_writes()) return;
+  std::error_code ec;
+  for (const char* name : kCloudOutputs)
+    if (!results.has(name)) fs::remove(dir_ / name, ec);
+  for (const char* name : kRunOutputs) fs::remove(dir_ / name, ec);
+  fs::remove_all(dir_ / "uniform", ec);
+  for (const auto& e : fs::directory_iterator(dir_, ec))
+    if (is_level_folder(e.path().filename().string())) fs::remove_all(e.path(), ec);
+}
+
+void FolderLock::mark(OutputSet& results) const { results.add(kCaseMarker, case_file_ + "\n"); }
+
+void FolderLock::remove_cloud_outputs() const {
+  if (!process_writes()) return;
+  std::error_code ec;
+  for (const char* name : kCloudOutputs) fs::remove(dir_ / name, ec);
+}
+
+void FolderLock::unmark() const {
+  if (!process_writes() || marked_) return;
+  std::error_code ec;
+  fs::remove(dir_ / kCaseMarker, ec);
 }
 
 FolderLock::~FolderLock() {
@@ -72,7 +127,7 @@ RunFolder::RunFolder(fs::path dir, std::string case_file, std::string case_name,
       case_file_(std::move(case_file)),
       case_name_(std::move(case_name)),
       mode_(std::move(mode)),
-      lock_(std::make_unique<FolderLock>(dir_)) {}
+      lock_(std::make_unique<FolderLock>(dir_, case_file_)) {}
 
 RunFolder::~RunFolder() = default;
 
@@ -120,12 +175,11 @@ void RunFolder::start(int first_level) {
   std::error_code ec;
   for (const auto& e : fs::directory_iterator(dir_, ec)) {
     const std::string name = e.path().filename().string();
-    if (name.rfind("level-", 0) == 0 && name.size() > 6 && std::all_of(name.begin() + 6, name.end(), ::isdigit) &&
-        std::stoi(name.substr(6)) >= first_level)
-      fs::remove_all(e.path(), ec);
+    if (is_level_folder(name) && std::stoi(name.substr(6)) >= first_level) fs::remove_all(e.path(), ec);
     else if (name.size() > 5 && name.front() == '.' && name.ends_with(".tmp") && e.is_regular_file(ec)) fs::remove(e.path(), ec);
   }
   OutputSet run(dir_);
+  lock_->mark(run);
   nlohmann::json j;
   j["case"] = case_name_;
   j["case_file"] = case_file_;
@@ -139,6 +193,7 @@ void RunFolder::forget_empty_run() {
   if (!process_writes()) return;
   std::error_code ec;
   fs::remove(dir_ / "run.json", ec);  // the folder itself, when this run made it, goes with the lock
+  lock_->unmark();
 }
 
 void RunFolder::write_level(const adapt::LevelResult& r, const LevelRecord& record, const std::string& title, const NodeColumns& columns) {
@@ -156,6 +211,10 @@ void RunFolder::write_level(const adapt::LevelResult& r, const LevelRecord& reco
   }
   level.add("level.json", to_json(record).dump(2) + "\n");  // last: it marks the level complete
   level.commit();
+  if (!cloud_outputs_removed_) {
+    lock_->remove_cloud_outputs();  // an earlier generate's or solve's files of this case
+    cloud_outputs_removed_ = true;
+  }
 }
 
 void RunFolder::write_tables(const std::vector<LevelRecord>& levels, const std::vector<ReportRun>& report) const {

@@ -60,6 +60,12 @@ void OutputSet::commit() {
   committed_ = true;
 }
 
+bool OutputSet::has(const std::string& name) const {
+  for (const auto& [tmp, final_path] : pending_)
+    if (final_path == dir_ / name) return true;
+  return false;
+}
+
 std::string format_double(double v) {
   char buf[32];
   const auto r = std::to_chars(buf, buf + sizeof buf, v);

@@ -21,18 +21,39 @@ namespace mfp::io {
 // --output: exit 2, one line, nothing touched). A folder this lock created and that is
 // still empty when it ends (the run failed before writing) is removed. Every command that
 // writes a folder holds one (mfp generate, solve, adapt).
+//
+// A folder belongs to one case file: the results record it in `.mfp-case` (the canonical
+// path of the case file), and a run of another case file into it is refused the same way,
+// so the results of two cases never mix. A run of the same case file replaces the earlier
+// results: commit() removes the files of mfp's other commands that it does not write
+// (a solve's solution.vtu after a generate, an adaptive run's levels after a solve).
 class FolderLock {
  public:
-  explicit FolderLock(std::filesystem::path dir);
+  FolderLock(std::filesystem::path dir, const std::string& case_file);
   ~FolderLock();
   FolderLock(const FolderLock&) = delete;
   FolderLock& operator=(const FolderLock&) = delete;
   bool created() const { return created_; }
 
+  // Adds `.mfp-case` to the results, commits them, and removes the other commands' files
+  // (mfp generate and solve: every known output not in `results`).
+  void commit(OutputSet& results) const;
+  // For an adaptive run: adds `.mfp-case` to `results` (its run.json), ...
+  void mark(OutputSet& results) const;
+  // ... and, once its first level is written, removes the files that mfp generate and solve
+  // write (cloud.csv, cloud.vtu, cloud.svg, solution.vtu, summary.json).
+  void remove_cloud_outputs() const;
+  // Removes `.mfp-case` when the folder had none before this run (a run that wrote nothing).
+  void unmark() const;
+
+  static constexpr const char* kCaseMarker = ".mfp-case";
+
  private:
   std::filesystem::path dir_;
+  std::string case_file_;  // canonical
   int fd_ = -1;
   bool created_ = false;  // the folder did not exist before
+  bool marked_ = false;   // the folder held this case's .mfp-case before the run
 };
 
 class RunFolder {
@@ -73,6 +94,7 @@ class RunFolder {
   std::filesystem::path dir_;
   std::string case_file_, case_name_, mode_;
   std::unique_ptr<FolderLock> lock_;
+  bool cloud_outputs_removed_ = false;
 };
 
 // convergence.csv read back (mfp compare): level, points, err_max, err_rms, est_max,

@@ -34,6 +34,8 @@ class OutputSet {
   void add(const std::string& name, const std::string& content);
   // Renames every temporary to its final name.
   void commit();
+  // Whether `name` is one of the files added.
+  bool has(const std::string& name) const;
   const std::filesystem::path& dir() const { return dir_; }
 
  private:
