@@ -245,9 +245,16 @@ std::string adapt_report_html(const std::string& case_name, const std::vector<Re
       << histogram_svg(run.label + ": NC_1.1 of interior nodes", {"0", "1", "2", "3", "4", "5", "6", "7", "8", "9", "10+"}, rows, nc);
     o << "<div>\n";
     for (const auto& l : run.levels) {
-      const std::string path = (run.folder.empty() ? "" : run.folder + "/") + level_folder(l.level) + "/cloud.svg";
-      o << "<figure><a href=\"" << path << "\"><img src=\"" << path << "\" alt=\"" << level_folder(l.level) << "\"></a><figcaption>level "
-        << l.level << ": " << l.points << " points</figcaption></figure>\n";
+      const std::string folder = (run.folder.empty() ? "" : run.folder + "/") + level_folder(l.level);
+      for (const char* file : {"cloud.svg", "error.svg"}) {
+        const std::string path = folder + "/" + file;
+        o << "<figure><a href=\"" << path << "\"><img src=\"" << path << "\" alt=\"" << level_folder(l.level) << " " << file
+          << "\"></a><figcaption>level " << l.level << ": " << l.points << " points, "
+          << (std::string(file) == "cloud.svg" ? "alpha_1.1"
+              : l.exact                        ? "|uh - u|"
+                                               : "estimated error")
+          << "</figcaption></figure>\n";
+      }
     }
     o << "</div>\n";
   }

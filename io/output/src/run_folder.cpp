@@ -48,7 +48,7 @@ std::string RunFolder::fingerprint(const std::string& case_file) {
 namespace {
 
 // The files mfp generate and solve write at the top of a folder, and those of an adaptive run.
-constexpr const char* kCloudOutputs[] = {"cloud.csv", "cloud.vtu", "cloud.svg", "solution.vtu", "summary.json"};
+constexpr const char* kCloudOutputs[] = {"cloud.csv", "cloud.vtu", "cloud.svg", "error.svg", "solution.vtu", "summary.json"};
 constexpr const char* kRunOutputs[] = {"run.json", "convergence.csv", "report.html", "levels.pvd"};
 
 bool is_level_folder(const std::string& name) {

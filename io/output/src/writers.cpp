@@ -249,10 +249,33 @@ std::string alpha_colour(double a) {
 }
 }  // namespace
 
-std::string cloud_svg(const core::PointCloud& c, const generator::NodeQuality& q, const std::vector<core::BoundarySegment>& boundary,
-                      const std::string& title) {
-  // A flat cloud is drawn in its plane; a surface cloud in an orthographic view from the
-  // direction (azimuth 35 degrees, elevation 25 degrees), nodes painted far to near.
+namespace {
+
+// A colour bar: `stops` colours from low to high, labelled with `low` and `high` at its ends
+// and `label` beside it, at (x, y), 200 px wide.
+void colour_bar(std::ostringstream& out, double x, double y, const std::vector<std::string>& stops, const std::string& low,
+                const std::string& high, const std::string& label) {
+  const double w = 200.0, h = 10.0;
+  out << "<defs><linearGradient id=\"bar\">";
+  for (std::size_t k = 0; k < stops.size(); ++k)
+    out << "<stop offset=\"" << static_cast<double>(k) / static_cast<double>(stops.size() - 1) << "\" stop-color=\"" << stops[k] << "\"/>";
+  out << "</linearGradient></defs>\n<rect x=\"" << x << "\" y=\"" << y << "\" width=\"" << w << "\" height=\"" << h
+      << "\" fill=\"url(#bar)\" stroke=\"#444\" stroke-width=\"0.5\"/>\n"
+      << "<g font-family=\"sans-serif\" font-size=\"11\">"
+      << "<text x=\"" << x << "\" y=\"" << y + h + 12 << "\">" << low << "</text>"
+      << "<text x=\"" << x + w << "\" y=\"" << y + h + 12 << "\" text-anchor=\"end\">" << high << "</text>"
+      << "<text x=\"" << x + w + 8 << "\" y=\"" << y + h - 1 << "\">" << label << "</text></g>\n";
+}
+
+// The drawing of a cloud shared by cloud.svg and error.svg: a flat cloud in its plane, a
+// surface cloud in an orthographic view from (azimuth 35 degrees, elevation 25 degrees),
+// nodes painted far to near; the boundary segments as lines; each node a dot of `colour(i)`
+// whose radius follows the node's own spacing (a flat cloud: 0.28 det(M)^(-1/4), so that a
+// graded cloud's fine region stays readable; a surface cloud: the mean spacing), and a
+// colour bar below the title.
+template <class Colour, class Bar>
+std::string draw_cloud(const core::PointCloud& c, const std::vector<core::BoundarySegment>& boundary, const std::string& title,
+                       Colour&& colour, Bar&& bar) {
   bool flat = true;
   for (const auto& p : c.xyz) flat = flat && p.z() == 0.0;
   const double az = 35.0 * 3.14159265358979323846 / 180.0, el = 25.0 * 3.14159265358979323846 / 180.0;
@@ -269,33 +292,95 @@ std::string cloud_svg(const core::PointCloud& c, const generator::NodeQuality& q
     std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return c.xyz[a].dot(toward) < c.xyz[b].dot(toward); });
   core::Box2 box;
   for (const auto& p : view) box.extend(p);
-  const double width = 900.0, margin = 20.0;
+  const double width = 900.0, margin = 20.0, top = 48.0;
   const double extent = std::max(box.size().x(), box.size().y() * 1e-9);
   const double scale = (width - 2 * margin) / std::max(extent, 1e-300);
-  const double height = std::max(100.0, box.size().y() * scale + 2 * margin + 24);
+  const double height = std::max(100.0, box.size().y() * scale + margin + top);
   auto X = [&](double x) { return margin + (x - box.lo.x()) * scale; };
   auto Y = [&](double y) { return height - margin - (y - box.lo.y()) * scale; };
-  // Dot size from the mean spacing.
   const double area = box.size().x() * box.size().y() * scale * scale;
-  const double radius = std::clamp(0.28 * std::sqrt(area / static_cast<double>(std::max<std::size_t>(1, c.size()))), 0.25, 4.0);
+  const double mean_radius = std::clamp(0.28 * std::sqrt(area / static_cast<double>(std::max<std::size_t>(1, c.size()))), 0.25, 4.0);
+  auto radius = [&](std::size_t i) {
+    if (!flat || i >= c.metric.size()) return mean_radius;
+    const double h = std::pow(c.metric[i].det(), -0.25) * scale;
+    return std::isfinite(h) ? std::clamp(0.28 * h, 0.15, 4.0) : mean_radius;
+  };
   std::ostringstream out;
   out.precision(6);
   out << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << width << "\" height=\"" << height << "\" viewBox=\"0 0 " << width << ' '
       << height << "\">\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n"
-      << "<text x=\"" << margin << "\" y=\"16\" font-family=\"sans-serif\" font-size=\"13\">" << title << "</text>\n"
-      << "<g stroke=\"#222\" stroke-width=\"1\" fill=\"none\">\n";
+      << "<text x=\"" << margin << "\" y=\"16\" font-family=\"sans-serif\" font-size=\"13\">" << title << "</text>\n";
+  bar(out, margin, 24.0);
+  out << "<g stroke=\"#222\" stroke-width=\"1\" fill=\"none\">\n";
   for (const auto& s : boundary) {
     const auto& a = view[s.node0];
     const auto& b = view[s.node1];
     out << "<line x1=\"" << X(a.x()) << "\" y1=\"" << Y(a.y()) << "\" x2=\"" << X(b.x()) << "\" y2=\"" << Y(b.y()) << "\"/>\n";
   }
   out << "</g>\n<g stroke=\"none\">\n";
-  for (std::size_t i : order) {
-    const std::string colour = c.kind[i] == core::NodeKind::Interior ? alpha_colour(q.alpha[i]) : std::string("#1f3b99");
-    out << "<circle cx=\"" << X(view[i].x()) << "\" cy=\"" << Y(view[i].y()) << "\" r=\"" << radius << "\" fill=\"" << colour << "\"/>\n";
-  }
+  for (std::size_t i : order)
+    out << "<circle cx=\"" << X(view[i].x()) << "\" cy=\"" << Y(view[i].y()) << "\" r=\"" << radius(i) << "\" fill=\"" << colour(i)
+        << "\"/>\n";
   out << "</g>\n</svg>\n";
   return out.str();
+}
+
+std::string hex_colour(double r, double g, double b) {
+  char buf[16];
+  std::snprintf(buf, sizeof buf, "#%02x%02x%02x", static_cast<int>(std::lround(std::clamp(r, 0.0, 255.0))),
+                static_cast<int>(std::lround(std::clamp(g, 0.0, 255.0))), static_cast<int>(std::lround(std::clamp(b, 0.0, 255.0))));
+  return buf;
+}
+
+// t in [0, 1] along five stops from dark blue (small) through teal and yellow-green to yellow
+// (large), a perceptually ordered map in the manner of viridis.
+constexpr double kErrorStops[5][3] = {{68, 1, 84}, {59, 82, 139}, {33, 145, 140}, {94, 201, 98}, {253, 231, 37}};
+std::string error_colour(double t) {
+  t = std::clamp(t, 0.0, 1.0) * 4.0;
+  const int k = std::min(3, static_cast<int>(t));
+  const double f = t - k;
+  const auto& a = kErrorStops[k];
+  const auto& b = kErrorStops[k + 1];
+  return hex_colour(a[0] + f * (b[0] - a[0]), a[1] + f * (b[1] - a[1]), a[2] + f * (b[2] - a[2]));
+}
+
+std::string decade(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.0e", v);
+  return buf;
+}
+
+}  // namespace
+
+std::string cloud_svg(const core::PointCloud& c, const generator::NodeQuality& q, const std::vector<core::BoundarySegment>& boundary,
+                      const std::string& title) {
+  return draw_cloud(
+      c, boundary, title,
+      [&](std::size_t i) { return c.kind[i] == core::NodeKind::Interior ? alpha_colour(q.alpha[i]) : std::string("#1f3b99"); },
+      [](std::ostringstream& out, double x, double y) {
+        colour_bar(out, x, y, {alpha_colour(0.4), alpha_colour(0.7), alpha_colour(1.0)}, "0.4", "1",
+                   "alpha_1.1 of interior nodes (boundary nodes dark blue)");
+      });
+}
+
+std::string error_svg(const core::PointCloud& c, const std::vector<core::BoundarySegment>& boundary, const std::string& title,
+                      const std::vector<double>& values, const std::string& label) {
+  // log10 |v| from the decade of the smallest non-zero |v| (at most three decades below the
+  // largest) to the decade above the largest.
+  double largest = 0.0;
+  for (double v : values)
+    if (std::isfinite(v)) largest = std::max(largest, std::abs(v));
+  double smallest = largest;
+  for (double v : values)
+    if (std::isfinite(v) && v != 0.0) smallest = std::min(smallest, std::abs(v));
+  const double hi = largest > 0.0 ? std::pow(10.0, std::ceil(std::log10(largest))) : 1.0;
+  const double lo = std::max(hi * 1e-3, smallest > 0.0 ? std::pow(10.0, std::floor(std::log10(smallest))) : hi * 1e-3);
+  auto t_of = [&](double v) { return std::isfinite(v) && v != 0.0 ? std::log10(std::abs(v) / lo) / std::log10(hi / lo) : 0.0; };
+  std::vector<std::string> stops;
+  for (int k = 0; k <= 4; ++k) stops.push_back(error_colour(k / 4.0));
+  return draw_cloud(
+      c, boundary, title, [&](std::size_t i) { return i < values.size() ? error_colour(t_of(values[i])) : std::string("#999999"); },
+      [&](std::ostringstream& out, double x, double y) { colour_bar(out, x, y, stops, decade(lo), decade(hi), label + " (log scale)"); });
 }
 
 namespace {
@@ -319,6 +404,14 @@ void add_cloud_files(OutputSet& out, const core::PointCloud& cloud, const genera
   out.add("cloud.csv", cloud_csv(cloud, quality, extra));
   out.add(vtu_name, cloud_vtu(cloud, quality, extra, boundary, triangles ? *triangles : triangulate_cloud(cloud, boundary)));
   out.add("cloud.svg", cloud_svg(cloud, quality, boundary, title));
+  // error.svg: the nodal error where it is known (column err), else the estimate (est).
+  for (const char* name : {"err", "est"}) {
+    const auto column = std::find_if(extra.begin(), extra.end(), [&](const auto& e) { return e.first == name; });
+    if (column == extra.end()) continue;
+    const std::string what = std::string(name) == "err" ? "|uh - u|" : "|estimated error|";
+    out.add("error.svg", error_svg(cloud, boundary, title + ": " + what, *column->second, what));
+    break;
+  }
 }
 
 nlohmann::json generator_summary_json(const generator::GeneratedCloud& r, const std::string& case_name,

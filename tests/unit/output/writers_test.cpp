@@ -177,6 +177,47 @@ TEST(LevelJson, RecordsWhetherTheFitRanAndReadsItBack) {
 
 // report.html's convergence plot carries the err_rms curve and the reference slopes N^-1 and
 // N^-1.5 through the last level, and its tables scroll instead of being cut off.
+// The radius of every dot in an SVG, in document order.
+std::vector<double> dot_radii(const std::string& svg) {
+  std::vector<double> out;
+  for (std::size_t at = svg.find("<circle"); at != std::string::npos; at = svg.find("<circle", at + 1)) {
+    const std::size_t r = svg.find(" r=\"", at) + 4;
+    out.push_back(std::stod(svg.substr(r, svg.find('"', r) - r)));
+  }
+  return out;
+}
+
+// cloud.svg sizes each dot from its node's spacing (a graded cloud stays readable) and draws
+// the colour bar of alpha; error.svg colours by log10 |value|, with its own colour bar.
+TEST(Writers, CloudSvgDotsFollowTheSpacingAndBothDrawingsHaveAColourBar) {
+  core::PointCloud c;
+  c.curve_names = {"outer"};
+  c.add({0, 0}, {0, 0, 0}, core::NodeKind::Control, 0, {0, -1}, core::Metric2::isotropic(0.1));
+  c.add({1, 0}, {1, 0, 0}, core::NodeKind::Control, 0, {0, -1}, core::Metric2::isotropic(0.1));
+  c.add({1, 1}, {1, 1, 0}, core::NodeKind::Control, 0, {0, 1}, core::Metric2::isotropic(0.1));
+  c.add({0.2, 0.2}, {0.2, 0.2, 0}, core::NodeKind::Interior, -1, {0, 0}, core::Metric2::isotropic(0.002));
+  c.add({0.8, 0.5}, {0.8, 0.5, 0}, core::NodeKind::Interior, -1, {0, 0}, core::Metric2::isotropic(0.01));
+  generator::NodeQuality q;
+  q.alpha = {0, 0, 0, 0.5, 0.95};
+  const std::vector<core::BoundarySegment> boundary{{0, 1, {0, 0}, {1, 0}}};
+  const std::string svg = cloud_svg(c, q, boundary, "graded");
+  const std::vector<double> r = dot_radii(svg);
+  ASSERT_EQ(r.size(), 5u);
+  EXPECT_LT(r[3], r[4]);                // the finer node's dot is smaller
+  EXPECT_NEAR(r[4] / r[3], 5.0, 1e-9);  // in proportion to the spacing
+  EXPECT_NE(svg.find("linearGradient"), std::string::npos);
+  EXPECT_NE(svg.find("alpha_1.1 of interior nodes"), std::string::npos);
+  const std::vector<double> err{0, 0, 0, 2e-4, 3e-2};
+  const std::string e = error_svg(c, boundary, "graded", err, "|uh - u|");
+  EXPECT_NE(e.find(">1e-04<"), std::string::npos) << "the low end: the smallest error's decade";
+  EXPECT_NE(e.find(">1e-01<"), std::string::npos) << "the high end: the decade above the largest";
+  EXPECT_NE(e.find("|uh - u| (log scale)"), std::string::npos);
+  // The two interior nodes' colours differ (two decades apart).
+  const std::size_t a = e.find("fill=\"#", e.find("<circle", e.find("<circle", e.find("<circle", e.find("<circle") + 1) + 1) + 1));
+  const std::size_t b = e.find("fill=\"#", a + 1);
+  EXPECT_NE(e.substr(a, 14), e.substr(b, 14));
+}
+
 TEST(Report, PlotsErrRmsAndReferenceSlopesAndTablesScroll) {
   ReportRun run;
   run.label = "adaptive";
@@ -195,6 +236,7 @@ TEST(Report, PlotsErrRmsAndReferenceSlopesAndTablesScroll) {
   EXPECT_NE(html.find("reference N^-1<"), std::string::npos);
   EXPECT_NE(html.find("reference N^-1.5"), std::string::npos);
   EXPECT_NE(html.find("<div style=\"overflow-x:auto\"><table>"), std::string::npos);
+  EXPECT_NE(html.find("level-02/error.svg"), std::string::npos);  // each level's error field beside its cloud
   // Without a second level there is no slope to draw.
   run.levels.resize(1);
   EXPECT_EQ(adapt_report_html("c", {run}).find("reference N^-1"), std::string::npos);

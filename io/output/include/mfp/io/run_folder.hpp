@@ -41,7 +41,7 @@ class FolderLock {
   // For an adaptive run: adds `.mfp-case` to `results` (its run.json), ...
   void mark(OutputSet& results) const;
   // ... and, once its first level is written, removes the files that mfp generate and solve
-  // write (cloud.csv, cloud.vtu, cloud.svg, solution.vtu, summary.json).
+  // write (cloud.csv, cloud.vtu, cloud.svg, error.svg, solution.vtu, summary.json).
   void remove_cloud_outputs() const;
   // Removes `.mfp-case` when the folder had none before this run (a run that wrote nothing).
   void unmark() const;

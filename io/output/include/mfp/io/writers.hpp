@@ -63,12 +63,17 @@ std::string cloud_vtu(const core::PointCloud& cloud, const generator::NodeQualit
                       const std::vector<core::BoundarySegment>& boundary = {}, const std::vector<std::array<int, 3>>& triangles = {});
 // A ParaView collection (.pvd) of (time, file) datasets: the levels of an adaptive run.
 std::string pvd_series(const std::vector<std::pair<double, std::string>>& files);
-// cloud.svg: the boundary segments and the nodes, coloured by alpha.
+// cloud.svg: the boundary segments and the nodes, coloured by alpha (with its colour bar);
+// a flat cloud's dots sized from each node's own spacing.
 std::string cloud_svg(const core::PointCloud& cloud, const generator::NodeQuality& quality,
                       const std::vector<core::BoundarySegment>& boundary, const std::string& title);
+// error.svg: the same drawing coloured by log10 |value| (a nodal error or its estimate),
+// with its colour bar labelled `label`.
+std::string error_svg(const core::PointCloud& cloud, const std::vector<core::BoundarySegment>& boundary, const std::string& title,
+                      const std::vector<double>& values, const std::string& label);
 // The files of one cloud, added to `out`: cloud.csv, the VTU (`vtu_name`: cloud.vtu, or
 // solution.vtu for a solve) and cloud.svg titled `title`, with the extra columns in the
-// first two. Every command and every adaptive level writes its cloud through this.
+// first two; error.svg when the columns hold `err` (else `est`). Every command and every adaptive level writes its cloud through this.
 // `triangles`: the cloud's triangulation when the caller has it (else it is made here).
 void add_cloud_files(OutputSet& out, const core::PointCloud& cloud, const generator::NodeQuality& quality,
                      const std::vector<core::BoundarySegment>& boundary, const std::string& title, const NodeColumns& extra = {},
