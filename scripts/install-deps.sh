@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Installs mfp's build dependencies from Debian's packages when any is missing.
+# Installs mfp's build dependencies from Debian's packages when any is missing (and what its
+# tests use: pytest, VTK's Python reader, chromium and PIL for the report's browser test).
 # Idempotent: a machine that has them all is left untouched (no network needed).
 # `install-deps.sh fuzz` adds clang, libFuzzer and clang's OpenMP runtime (scripts/fuzz.sh);
 # `install-deps.sh format` adds clang-format (scripts/check-source.sh); `install-deps.sh peers`
@@ -14,6 +15,7 @@ packages=(
   libceres-dev libsuitesparse-dev nlohmann-json3-dev zlib1g-dev libcgal-dev
   petsc-dev openmpi-bin
   python3-dev pybind11-dev python3-numpy python3-pytest python3-vtk9
+  chromium python3-pil
 )
 for group in "$@"; do
   case "$group" in

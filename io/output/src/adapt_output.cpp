@@ -169,7 +169,7 @@ std::string adapt_report_html(const std::string& case_name, const std::vector<Re
   std::ostringstream o;
   o << "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>mfp adapt: " << xml_escape(case_name)
     << "</title>\n<style>body{font-family:sans-serif;max-width:1100px;margin:2em auto;color:#222}"
-       "table{border-collapse:collapse;margin:1em 0}td,th{border:1px solid #ccc;padding:3px 8px;text-align:right}"
+       "table{border-collapse:collapse;margin:1em 0}td,th{border:1px solid #ccc;padding:3px 8px;text-align:right;white-space:nowrap}"
        "th{background:#f3f3f3}figure{display:inline-block;margin:6px;vertical-align:top}"
        "figure img{width:340px;border:1px solid #ddd}figcaption{font-size:12px;text-align:center}</style></head><body>\n";
   o << "<h1>mfp adapt: " << xml_escape(case_name) << "</h1>\n";
