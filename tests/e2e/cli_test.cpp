@@ -661,6 +661,17 @@ TEST(CliAdapt, SmallAdaptiveRunWritesLevelsAndAFallingConvergenceTable) {
     const std::string from_mesh = test::write_file(dir / "from-mesh.yaml", text);
     const CliRun g = run_mfp("generate " + from_mesh + " -o " + (dir / "from-mesh").string(), dir);
     EXPECT_EQ(g.code, 0) << g.err;
+    // The same metrics read back from the Medit files give a cloud like level 1's, which the
+    // run generated from background.csv: the point count within 10%, alpha_1.1 within 0.02.
+    const std::string summary = slurp(dir / "from-mesh" / "summary.json");
+    const double points_mesh = std::stod(summary.substr(summary.find("\"points\": ") + 10));
+    const auto q = summary.find("\"alpha\": ", summary.find("\"quality\""));
+    const double alpha_mesh = std::stod(summary.substr(q + 9));
+    const std::string level1 = slurp(dir / "out" / "level-01" / "level.json");
+    const double points_csv = std::stod(level1.substr(level1.find("\"points\": ") + 10));
+    const double alpha_csv = std::stod(level1.substr(level1.find("\"alpha_1.1\": ") + 13));
+    EXPECT_NEAR(points_mesh / points_csv, 1.0, 0.1) << points_mesh << " against " << points_csv;
+    EXPECT_NEAR(alpha_mesh, alpha_csv, 0.02);
   }
   // levels.pvd: every level's cloud.vtu, in order, for ParaView.
   const std::string pvd = slurp(dir / "out" / "levels.pvd");
