@@ -182,6 +182,26 @@ TEST(Cli, AFolderHoldingAnotherCasesResultsIsRefused) {
   EXPECT_FALSE(std::filesystem::exists(run / "convergence.csv"));
 }
 
+// A write that fails (here a file-size limit of 50 KB, as a full disk would): one line naming
+// the file, exit 2, and nothing left in the folder: no result, no temporary.
+TEST(Cli, AFailedWriteLeavesNoTemporaryAndNoResult) {
+  const auto dir = test::temp_dir("cli-write-fails");
+  const std::string path = test::source_path("cases/solver/poisson-square.yaml");
+  const auto out = dir / "out";
+  std::filesystem::create_directories(out);
+  const std::string err = (dir / "stderr.txt").string();
+  const std::string cmd = "bash -c \"trap '' XFSZ; ulimit -f 50; exec " + std::string(MFP_BINARY) + " generate " + path + " -o " +
+                          out.string() + "\" >/dev/null 2>" + err;
+  const int status = std::system(cmd.c_str());
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 2);
+  const std::string message = slurp(err);
+  EXPECT_EQ(std::count(message.begin(), message.end(), '\n'), 1) << message;
+  EXPECT_NE(message.find("output.dir: writing the output file failed"), std::string::npos) << message;
+  EXPECT_TRUE(std::filesystem::is_empty(out)) << "the folder holds " << std::distance(std::filesystem::directory_iterator(out), {})
+                                              << " entries";
+}
+
 // A case that asks for more memory than there is (11 million points under a 1.5 GB address
 // space limit): one line naming the case and what was being built, exit 2, nothing written.
 TEST(Cli, RunningOutOfMemoryIsOneLineNamingWhatWasBeingBuilt) {

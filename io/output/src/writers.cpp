@@ -41,12 +41,20 @@ void OutputSet::add(const std::string& name, const std::string& content) {
   if (ec) throw core::InputError({dir_.string(), 0, 0, "output.dir"}, "cannot create the output folder: " + ec.message());
   const fs::path final_path = dir_ / name;
   const fs::path tmp = dir_ / ("." + name + ".tmp");
+  bool written = false;
   {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw core::InputError({tmp.string(), 0, 0, "output.dir"}, "cannot write the output file");
-    out.write(content.data(), static_cast<std::streamsize>(content.size()));
-    out.flush();
-    if (!out) throw core::InputError({tmp.string(), 0, 0, "output.dir"}, "writing the output file failed");
+    if (out) {
+      out.write(content.data(), static_cast<std::streamsize>(content.size()));
+      out.close();
+      written = !out.fail();
+    }
+  }
+  if (!written) {
+    // A full disk (or a file-size limit): no temporary is left behind, and the others of
+    // this set go with its destructor.
+    fs::remove(tmp, ec);
+    throw core::InputError({final_path.string(), 0, 0, "output.dir"}, "writing the output file failed (disk full or not writable?)");
   }
   pending_.emplace_back(tmp, final_path);
 }
