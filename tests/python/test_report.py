@@ -16,7 +16,7 @@ CHROMIUM = shutil.which("chromium") or shutil.which("chromium-browser")
 
 def screenshot(html, png):
     assert CHROMIUM, "chromium is not installed (scripts/install-deps.sh installs it)"
-    run = subprocess.run([CHROMIUM, "--headless", "--no-sandbox", "--disable-gpu", "--hide-scrollbars",
+    run = subprocess.run([CHROMIUM, "--headless", "--no-sandbox", "--disable-gpu", "--disable-dev-shm-usage", "--hide-scrollbars",
                           "--enable-logging=stderr", "--v=0", "--window-size=1200,900",
                           "--screenshot=" + str(png), "file://" + str(html)],
                          capture_output=True, text=True, timeout=120)
