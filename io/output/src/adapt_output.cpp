@@ -41,6 +41,7 @@ LevelRecord level_record(const adapt::LevelResult& r, bool exact) {
   o.iterations = r.solve.iterations;
   o.residual = r.solve.residual;
   o.ranks = r.solve.ranks;
+  o.source_means = r.solve.source_means;
   return o;
 }
 
@@ -72,7 +73,11 @@ nlohmann::json to_json(const LevelRecord& r) {
               {"seconds", r.fit_seconds},
               {"ran", r.fit_ran}};
   j["next_metric"] = {{"written", r.has_next}, {"anisotropic_nodes", r.anisotropic_nodes}, {"max_stretch", r.max_stretch}};
-  j["solve"] = {{"linear_solver", r.linear_solver}, {"iterations", r.iterations}, {"residual", r.residual}, {"ranks", r.ranks}};
+  j["solve"] = {{"linear_solver", r.linear_solver},
+                {"iterations", r.iterations},
+                {"residual", r.residual},
+                {"ranks", r.ranks},
+                {"source_means", r.source_means}};
   return j;
 }
 
@@ -115,6 +120,7 @@ LevelRecord level_record_from_json(const nlohmann::json& j) {
     r.iterations = s.value("iterations", 0);
     r.residual = s.value("residual", 0.0);
     r.ranks = s.value("ranks", 1);
+    r.source_means = s.value("source_means", std::size_t{0});
   }
   return r;
 }

@@ -251,13 +251,16 @@ TEST(LevelJson, RecordsTheLinearSolveAndItsProcesses) {
   r.iterations = 7;
   r.residual = 3e-11;
   r.ranks = 2;
+  r.source_means = 17;
   nlohmann::json j = to_json(r);
   EXPECT_EQ(j.at("solve").at("ranks").get<int>(), 2);
+  EXPECT_EQ(j.at("solve").at("source_means").get<std::size_t>(), 17u);
   const LevelRecord back = level_record_from_json(j);
   EXPECT_EQ(back.linear_solver, r.linear_solver);
   EXPECT_EQ(back.iterations, 7);
   EXPECT_EQ(back.residual, 3e-11);
   EXPECT_EQ(back.ranks, 2);
+  EXPECT_EQ(back.source_means, 17u);
   j.erase("solve");
   EXPECT_EQ(level_record_from_json(j).ranks, 1);
   EXPECT_EQ(level_record_from_json(j).linear_solver, "");

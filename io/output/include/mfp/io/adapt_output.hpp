@@ -31,11 +31,13 @@ struct LevelRecord {
   double max_stretch = 1.0;           // largest h1/h2 of the next-level metrics
   bool has_next = false;              // background.csv holds the next level's metrics
   // The level's linear solve: the solver, its iterations (0 for a direct one), the true
-  // relative residual, and the processes that ran it (mpirun -np K).
+  // relative residual, and the processes that ran it (mpirun -np K); and the interior nodes
+  // where the source is not resolved at their scale (docs/solver.md, "The source at the nodes").
   std::string linear_solver;
   int iterations = 0;
   double residual = 0.0;
   int ranks = 1;
+  std::size_t source_means = 0;
 };
 
 LevelRecord level_record(const adapt::LevelResult& r, bool exact);
