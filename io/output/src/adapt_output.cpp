@@ -42,6 +42,10 @@ LevelRecord level_record(const adapt::LevelResult& r, bool exact) {
   o.residual = r.solve.residual;
   o.ranks = r.solve.ranks;
   o.source_means = r.solve.source_means;
+  o.stencils_enlarged = r.solve.stencils_enlarged;
+  o.stencils_reweighted = r.solve.stencils_reweighted;
+  o.stencils_nonpositive = r.solve.stencils_nonpositive;
+  o.max_condition = r.solve.max_condition;
   return o;
 }
 
@@ -77,7 +81,12 @@ nlohmann::json to_json(const LevelRecord& r) {
                 {"iterations", r.iterations},
                 {"residual", r.residual},
                 {"ranks", r.ranks},
-                {"source_means", r.source_means}};
+                {"source_means", r.source_means},
+                {"stencils",
+                 {{"enlarged", r.stencils_enlarged},
+                  {"reweighted", r.stencils_reweighted},
+                  {"nonpositive", r.stencils_nonpositive},
+                  {"max_condition", r.max_condition}}}};
   return j;
 }
 
@@ -121,6 +130,13 @@ LevelRecord level_record_from_json(const nlohmann::json& j) {
     r.residual = s.value("residual", 0.0);
     r.ranks = s.value("ranks", 1);
     r.source_means = s.value("source_means", std::size_t{0});
+    if (s.contains("stencils")) {
+      const auto& st = s.at("stencils");
+      r.stencils_enlarged = st.value("enlarged", std::size_t{0});
+      r.stencils_reweighted = st.value("reweighted", std::size_t{0});
+      r.stencils_nonpositive = st.value("nonpositive", std::size_t{0});
+      r.max_condition = st.value("max_condition", 0.0);
+    }
   }
   return r;
 }

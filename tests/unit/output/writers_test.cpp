@@ -252,6 +252,8 @@ TEST(LevelJson, RecordsTheLinearSolveAndItsProcesses) {
   r.residual = 3e-11;
   r.ranks = 2;
   r.source_means = 17;
+  r.stencils_nonpositive = 3;
+  r.max_condition = 1234.5;
   nlohmann::json j = to_json(r);
   EXPECT_EQ(j.at("solve").at("ranks").get<int>(), 2);
   EXPECT_EQ(j.at("solve").at("source_means").get<std::size_t>(), 17u);
@@ -261,6 +263,8 @@ TEST(LevelJson, RecordsTheLinearSolveAndItsProcesses) {
   EXPECT_EQ(back.residual, 3e-11);
   EXPECT_EQ(back.ranks, 2);
   EXPECT_EQ(back.source_means, 17u);
+  EXPECT_EQ(back.stencils_nonpositive, 3u);
+  EXPECT_EQ(back.max_condition, 1234.5);
   j.erase("solve");
   EXPECT_EQ(level_record_from_json(j).ranks, 1);
   EXPECT_EQ(level_record_from_json(j).linear_solver, "");

@@ -38,6 +38,11 @@ struct LevelRecord {
   double residual = 0.0;
   int ranks = 1;
   std::size_t source_means = 0;
+  // Its stencils: enlarged (ill-conditioned at first), reweighted (a wider weight for a
+  // positive Laplace centre), nonpositive (none found: the best kept), and the largest
+  // condition number (docs/solver.md, "Shape functions").
+  std::size_t stencils_enlarged = 0, stencils_reweighted = 0, stencils_nonpositive = 0;
+  double max_condition = 0.0;
 };
 
 LevelRecord level_record(const adapt::LevelResult& r, bool exact);
