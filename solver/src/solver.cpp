@@ -182,15 +182,15 @@ class Assembly {
         m(options_.basis_size()) {}
 
   // The coefficients, sources and conditions at every node (`given`: already sampled for
-  // this cloud and problem, by an earlier assembly).
-  // for_defect: the rows take the defect's source instead of the load (NodeData).
-  void sample(const NodeData* given, bool for_defect) {
+  // this cloud and problem by the solve's assembly, for the defect's, whose rows then take
+  // the defect's source instead of the load: NodeData).
+  void sample(const NodeData* given) {
     Stopwatch clock;
     builder.emplace(cloud);
     s.times.add("stencils", clock.seconds());
     clock.restart();
     d = given ? *given : sample_problem(cloud, problem, *builder, options.source);
-    if (for_defect) d.load = d.f;
+    if (given) d.load = d.f;
     s.source_means = d.unresolved_sources;
     s.source = options.source;
     s.times.add("coefficients", clock.seconds());
@@ -535,10 +535,11 @@ class Assembly {
 
 // Stencils, shape functions and assembly. Returns false, with summary.message set, when
 // stencils stay rank deficient, unless tolerate_failed (their rows are then left empty and
-// marked in System::failed). `sampled`: the problem at the nodes from an earlier assembly of
-// the same cloud and problem (the defect's), so that the expressions are evaluated once.
+// marked in System::failed). `sampled`: the problem at the nodes from the solve's assembly
+// of the same cloud and problem, for the defect's (its rows take the defect's source), so
+// that the expressions are evaluated once.
 bool assemble(const core::PointCloud& cloud, const Problem& problem, const SolverOptions& options, SolveSummary& s, System& sys,
-              bool tolerate_failed, const NodeData* sampled = nullptr, bool for_defect = false) {
+              bool tolerate_failed, const NodeData* sampled = nullptr) {
   const std::string invalid = options.validate();
   MFP_CHECK(invalid.empty(), "SolverOptions: " + invalid);
   s.nodes = cloud.size();
@@ -546,7 +547,7 @@ bool assemble(const core::PointCloud& cloud, const Problem& problem, const Solve
   s.threads = omp_get_max_threads();
 #endif
   Assembly a(cloud, problem, options, s);
-  a.sample(sampled, for_defect);
+  a.sample(sampled);
   a.add_ghosts();
   a.build_stencils();
   a.choose_weights();
@@ -603,7 +604,7 @@ EstimatedSolution solve_and_estimate(const core::PointCloud& cloud, const Proble
   h.stabilization = Stabilization::None;  // the PDE itself: the stabilisation's own error counts
   System sys3;
   SolveSummary s3;
-  if (!assemble(cloud, problem, h, s3, sys3, true, &sys.data, true)) {
+  if (!assemble(cloud, problem, h, s3, sys3, true, &sys.data)) {
     out.message = s3.message;
     return out;
   }

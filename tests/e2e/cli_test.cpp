@@ -182,6 +182,15 @@ TEST(Cli, AFolderHoldingAnotherCasesResultsIsRefused) {
   EXPECT_FALSE(std::filesystem::exists(run / "convergence.csv"));
 }
 
+// mfp `args` run by bash after `limits` (ulimit and trap commands): its exit code (-1 when
+// a signal ended it) and its stderr.
+std::pair<int, std::string> run_limited(const std::string& limits, const std::string& args, const std::filesystem::path& dir) {
+  const std::string err = (dir / "stderr.txt").string();
+  const std::string cmd = "bash -c \"" + limits + "; exec " + std::string(MFP_BINARY) + " " + args + "\" >/dev/null 2>" + err;
+  const int status = std::system(cmd.c_str());
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(err)};
+}
+
 // A write that fails (here a file-size limit of 50 KB, as a full disk would): one line naming
 // the file, exit 2, and nothing left in the folder: no result, no temporary.
 TEST(Cli, AFailedWriteLeavesNoTemporaryAndNoResult) {
@@ -189,13 +198,8 @@ TEST(Cli, AFailedWriteLeavesNoTemporaryAndNoResult) {
   const std::string path = test::source_path("cases/solver/poisson-square.yaml");
   const auto out = dir / "out";
   std::filesystem::create_directories(out);
-  const std::string err = (dir / "stderr.txt").string();
-  const std::string cmd = "bash -c \"trap '' XFSZ; ulimit -f 50; exec " + std::string(MFP_BINARY) + " generate " + path + " -o " +
-                          out.string() + "\" >/dev/null 2>" + err;
-  const int status = std::system(cmd.c_str());
-  ASSERT_TRUE(WIFEXITED(status));
-  EXPECT_EQ(WEXITSTATUS(status), 2);
-  const std::string message = slurp(err);
+  const auto [code, message] = run_limited("trap '' XFSZ; ulimit -f 50", "generate " + path + " -o " + out.string(), dir);
+  EXPECT_EQ(code, 2);
   EXPECT_EQ(std::count(message.begin(), message.end(), '\n'), 1) << message;
   EXPECT_NE(message.find("output.dir: writing the output file failed"), std::string::npos) << message;
   EXPECT_TRUE(std::filesystem::is_empty(out)) << "the folder holds " << std::distance(std::filesystem::directory_iterator(out), {})
@@ -213,13 +217,8 @@ TEST(Cli, RunningOutOfMemoryIsOneLineNamingWhatWasBeingBuilt) {
   t.replace(t.find("h: 0.02"), 7, "h: 0.0003");
   t.replace(t.find("\noutput:"), 8, "\ngenerator: {max_points: 50000000}\noutput:");
   const std::string path = test::write_file(dir / "huge.yaml", t);
-  const std::string out = (dir / "stdout.txt").string(), err = (dir / "stderr.txt").string();
-  const std::string cmd = "bash -c 'ulimit -v 1500000; exec " + std::string(MFP_BINARY) + " generate " + path + " -o " +
-                          (dir / "out").string() + "' >" + out + " 2>" + err;
-  const int status = std::system(cmd.c_str());
-  ASSERT_TRUE(WIFEXITED(status));
-  EXPECT_EQ(WEXITSTATUS(status), 2);
-  const std::string message = slurp(err);
+  const auto [code, message] = run_limited("ulimit -v 1500000", "generate " + path + " -o " + (dir / "out").string(), dir);
+  EXPECT_EQ(code, 2);
   EXPECT_EQ(std::count(message.begin(), message.end(), '\n'), 1) << message;
   EXPECT_NE(message.find("huge.yaml: out of memory while generating the cloud"), std::string::npos) << message;
   EXPECT_FALSE(std::filesystem::exists(dir / "out"));
