@@ -13,7 +13,7 @@ add_library(mfp_solver
   src/source.cpp
   src/stencil.cpp)
 target_include_directories(mfp_solver PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> PRIVATE ${UMFPACK_INCLUDE_DIR})
-target_link_libraries(mfp_solver PUBLIC mfp_solver_types mfp_core PRIVATE OpenMP::OpenMP_CXX ${UMFPACK_LIBRARY})
+target_link_libraries(mfp_solver PUBLIC mfp_solver_types mfp_core PRIVATE OpenMP::OpenMP_CXX nanoflann::nanoflann ${UMFPACK_LIBRARY})
 if(MFP_PETSC)
   # PETSc (Debian petsc-dev: with hypre, MUMPS and Open MPI) for solver.linear_solver: petsc
   # and runs across processes.

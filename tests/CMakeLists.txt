@@ -56,7 +56,8 @@ mfp_test(e2e_test LINKS mfp_io mfp_solver mfp_generator mfp_core SOURCES
   e2e/mpi_test.cpp
   e2e/robustness_test.cpp
   e2e/solver_test.cpp
-  e2e/surface_cases_test.cpp)
+  e2e/surface_cases_test.cpp
+  e2e/surface_solver_test.cpp)
 add_dependencies(e2e_test mfp)
 
 mfp_test(solver_test LINKS mfp_solver SOURCES

@@ -9,10 +9,13 @@
 #include "mfp/generator/generator.hpp"
 
 #include <unistd.h>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <map>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace mfp::test {
 
@@ -85,6 +88,21 @@ inline double worst_segment_deviation(const generator::Domain& domain, const cor
     for (double l : lengths) worst = std::max(worst, std::abs(l - mean) / mean);
   }
   return worst;
+}
+
+// Observed order in h of a refinement study: the least-squares slope of log(max error)
+// against log(h), h = N^(-1/2), over (node count, max error) pairs.
+inline double order_in_h(const std::vector<std::pair<std::size_t, double>>& nodes_and_errors) {
+  double sx = 0, sy = 0, sxx = 0, sxy = 0;
+  const double n = static_cast<double>(nodes_and_errors.size());
+  for (const auto& [nodes, error] : nodes_and_errors) {
+    const double x = -0.5 * std::log(static_cast<double>(nodes)), y = std::log(error);
+    sx += x;
+    sy += y;
+    sxx += x * x;
+    sxy += x * y;
+  }
+  return (n * sxy - sx * sy) / (n * sxx - sx * sx);
 }
 
 }  // namespace mfp::test

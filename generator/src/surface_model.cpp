@@ -269,6 +269,22 @@ double model_size(const SurfaceModel& model) {
   return box.isEmpty() ? 0.0 : box.diagonal().norm();
 }
 
+namespace {
+// The unit normal r_u x r_v at (u, v); where the surface degenerates (a pole, a collapsed
+// side) the normal a millionth of the parameter box towards its centre, which is the limit
+// to that precision.
+Vec3 unit_normal(const Surface& surface, const Vec2& uv) {
+  const SurfaceFrame f = surface.frame(uv);
+  Vec3 n = f.ru.cross(f.rv);
+  if (n.norm() > 1e-10 * f.ru.norm() * f.rv.norm() && n.norm() > 0.0) return n.normalized();
+  const core::Box2 box = surface.parameter_box();
+  const Vec2 centre = 0.5 * (box.lo + box.hi);
+  const SurfaceFrame g = surface.frame(uv + 1e-6 * (centre - uv));
+  n = g.ru.cross(g.rv);
+  return n.norm() > 0.0 ? Vec3(n.normalized()) : Vec3::UnitZ();
+}
+}  // namespace
+
 GeneratedModel generate_model(const SurfaceModel& model, std::shared_ptr<const core::MetricField3> metric,
                               const GeneratorOptions& options) {
   const std::string invalid = options.validate();
@@ -307,8 +323,11 @@ GeneratedModel generate_model(const SurfaceModel& model, std::shared_ptr<const c
     Vec3 x;
     int patch;
     int curve;
+    std::string curve_prev_name;
     Vec2 normal;
     core::Metric2 metric;
+    Vec3 surface_normal;
+    core::Matrix3 metric3;
     double alpha;
     int nc;
   };
@@ -318,6 +337,11 @@ GeneratedModel generate_model(const SurfaceModel& model, std::shared_ptr<const c
   NodeRegistry registry(tol);
   std::map<std::string, EdgeRecord> edges;
   std::vector<std::array<int, 2>> segments;
+  // A model edge used twice (by two patches, or by one patch as a seam) lies inside the surface.
+  std::map<std::string, int> edge_uses;
+  for (const Patch& patch : model.patches)
+    for (const std::string& edge : patch.curve_edge)
+      if (!edge.empty()) ++edge_uses[edge];
 
   for (std::size_t pi = 0; pi < model.patches.size(); ++pi) {
     const Patch& patch = model.patches[pi];
@@ -384,14 +408,19 @@ GeneratedModel generate_model(const SurfaceModel& model, std::shared_ptr<const c
       n.uv = uv;
       n.x = x;
       n.patch = static_cast<int>(pi);
+      auto model_curve = [&](int local_curve) {
+        if (local_curve < 0) return std::string();
+        const std::string& edge = patch.curve_edge[local_curve];
+        return edge.empty() ? patch.id + "." + g.curves[local_curve].id : edge;
+      };
       n.curve = -1;
       if (lc >= 0) {
-        const std::string& edge = patch.curve_edge[lc];
-        const std::string name = edge.empty() ? patch.id + "." + g.curves[lc].id : edge;
-        auto [it, added] = curve_index.emplace(name, static_cast<int>(curve_names.size()));
-        if (added) curve_names.push_back(name);
+        auto [it, added] = curve_index.emplace(model_curve(lc), static_cast<int>(curve_names.size()));
+        if (added) curve_names.push_back(it->first);
         n.curve = it->second;
       }
+      // Named once every node's own curve is (a joint's earlier curve, resolved below).
+      n.curve_prev_name = model_curve(local.curve_prev[i]);
       n.normal = local.normal[i];
       n.metric = local.metric[i];
       if (pole) {
@@ -405,6 +434,8 @@ GeneratedModel generate_model(const SurfaceModel& model, std::shared_ptr<const c
           n.normal = Vec2::Zero();
         }
       }
+      n.surface_normal = unit_normal(*patch.surface, uv);
+      n.metric3 = metric->at(x);
       n.alpha = r.quality.alpha[i];
       n.nc = r.quality.nc[i];
       global[i] = static_cast<int>(nodes.size());
@@ -437,9 +468,20 @@ GeneratedModel generate_model(const SurfaceModel& model, std::shared_ptr<const c
   for (int id : order) {
     const GlobalNode& n = nodes[id];
     new_id[id] = cloud.add(n.uv, n.x, n.kind, n.curve, n.normal, n.metric);
+    if (!n.curve_prev_name.empty()) {
+      auto [it, added] = curve_index.emplace(n.curve_prev_name, static_cast<int>(cloud.curve_names.size()));
+      if (added) cloud.curve_names.push_back(it->first);
+      cloud.curve_prev[new_id[id]] = it->second;
+    }
     cloud.patch.push_back(n.patch);
+    cloud.surface_normal.push_back(n.surface_normal);
+    cloud.metric3.push_back(n.metric3);
     out.quality.alpha.push_back(n.alpha);
     out.quality.nc.push_back(n.nc);
+  }
+  for (const std::string& name : cloud.curve_names) {
+    const auto it = edge_uses.find(name);
+    cloud.curve_inside.push_back(it != edge_uses.end() && it->second >= 2 ? 1 : 0);
   }
   for (auto& s : segments) {
     s = {new_id[s[0]], new_id[s[1]]};

@@ -87,7 +87,84 @@ struct NodeData {
   std::vector<double> load, f;
   std::vector<NodeBc> bc;
   std::size_t unresolved_sources = 0;  // interior nodes where f is not resolved at their scale
+  // A closed surface without reaction: sum_i w_i u_i = mean_target sum_i w_i, with the
+  // nodes' areas w_i = det(M_i)^(-1/2), through a Lagrange multiplier (the last unknown).
+  bool mean_fixed = false;
+  double mean_target = 0.0;
+  std::vector<double> mean_weight;
 };
+
+std::string at_space(const core::PointCloud& c, std::size_t i) {
+  std::ostringstream out;
+  out.precision(10);
+  out << " at node " << i << " (x, y, z) = (" << c.xyz[i].x() << ", " << c.xyz[i].y() << ", " << c.xyz[i].z() << ")";
+  return out.str();
+}
+
+// The problem at the nodes of a surface cloud (Problem::surface): Dirichlet conditions on
+// the nodes that bound the surface, the velocity's tangential part in each node's tangent
+// basis, the point rule for the source; a closed surface without reaction gets the mean of
+// u fixed, to the exact solution's where one is given, else to zero.
+NodeData sample_on_surface(const core::PointCloud& cloud, const Problem& problem, const StencilBuilder& stencils) {
+  const std::size_t n = cloud.size();
+  const SurfaceData& sd = problem.surface;
+  NodeData d;
+  for (auto* v : {&d.k, &d.ax, &d.ay, &d.c, &d.f, &d.g, &d.alpha}) v->assign(n, 0.0);
+  d.bc.assign(n, NodeBc::Interior);
+  auto value = [](const SpaceFunction& f, const Vec3& x, double otherwise) { return f ? f(x) : otherwise; };
+  bool any_fixing = false;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec3& x = cloud.xyz[i];
+    d.k[i] = value(sd.diffusion, x, 1.0);
+    if (!(d.k[i] > 0.0)) {
+      std::ostringstream msg;
+      msg << "diffusion k = " << d.k[i] << " must be > 0" << at_space(cloud, i);
+      throw InputError(problem.diffusion_where, msg.str());
+    }
+    if (stencils.on_boundary(static_cast<int>(i))) {
+      const CurveCondition* chosen = nullptr;
+      for (int curve : {cloud.curve[i], cloud.curve_prev[i]}) {
+        if (curve < 0 || cloud.curve_inside[static_cast<std::size_t>(curve)]) continue;
+        const CurveCondition* cond =
+            curve < static_cast<int>(problem.conditions.size()) && problem.conditions[curve] ? &*problem.conditions[curve] : nullptr;
+        if (cond == nullptr)
+          throw InputError(problem.where.child("boundary"), "boundary curve '" + cloud.curve_names[curve] + "' has no condition");
+        MFP_CHECK(cond->type == BcType::Dirichlet && cond->value_in_space, "surface models take Dirichlet conditions in space");
+        chosen = cond;
+      }
+      MFP_CHECK(chosen != nullptr, "a boundary node of the surface without a boundary curve");
+      d.bc[i] = NodeBc::Dirichlet;
+      d.g[i] = chosen->value_in_space(x);
+      any_fixing = true;
+      try {
+        d.f[i] = value(sd.source, x, 0.0);
+      } catch (const InputError&) {
+        d.f[i] = std::numeric_limits<double>::quiet_NaN();
+      }
+      continue;
+    }
+    const Vec3 a(value(sd.velocity_x, x, 0.0), value(sd.velocity_y, x, 0.0), value(sd.velocity_z, x, 0.0));
+    const Vec2 at = stencils.tangent_components(static_cast<int>(i), a);
+    d.ax[i] = at.x();
+    d.ay[i] = at.y();
+    d.c[i] = value(sd.reaction, x, 0.0);
+    d.f[i] = value(sd.source, x, 0.0);
+    if (d.c[i] != 0.0) any_fixing = true;
+  }
+  if (!any_fixing) {
+    d.mean_fixed = true;
+    d.mean_weight.resize(n);
+    double sum_w = 0.0, sum_wu = 0.0;
+    for (std::size_t i = 0; i < n; ++i) {
+      d.mean_weight[i] = 1.0 / std::sqrt(stencils.metric(static_cast<int>(i)).det());
+      sum_w += d.mean_weight[i];
+      if (sd.exact) sum_wu += d.mean_weight[i] * sd.exact(cloud.xyz[i]);
+    }
+    d.mean_target = sum_wu / sum_w;
+  }
+  d.load = d.f;
+  return d;
+}
 
 // The problem at the nodes. k is sampled everywhere (its gradient enters the PDE rows); the
 // velocity, the reaction and the source only where the PDE is collocated (interior nodes and
@@ -97,6 +174,7 @@ struct NodeData {
 // needs it refuses (assemble_rows).
 // The source then becomes the node's load (detail::node_sources).
 NodeData sample_problem(const core::PointCloud& cloud, const Problem& problem, const StencilBuilder& stencils, SourceRule rule) {
+  if (stencils.on_surface()) return sample_on_surface(cloud, problem, stencils);
   const std::size_t n = cloud.size();
   NodeData d;
   for (auto* v : {&d.k, &d.ax, &d.ay, &d.c, &d.f, &d.g, &d.alpha}) v->assign(n, 0.0);
@@ -209,7 +287,7 @@ class Assembly {
         ghost_owner.push_back(i);
       }
     }
-    n_unknowns = n_nodes + static_cast<int>(ghost_pos.size());
+    n_unknowns = n_nodes + static_cast<int>(ghost_pos.size()) + (d.mean_fixed ? 1 : 0);
     // Across K processes, process k assembles the rows of nodes [k n / K, (k + 1) n / K) and
     // of their ghosts.
     const Processes procs = processes();
@@ -222,6 +300,7 @@ class Assembly {
       part.rank_of.assign(n_unknowns, 0);
       for (int k = 0; k < procs.size; ++k) std::fill(part.rank_of.begin() + block_start(k), part.rank_of.begin() + block_start(k + 1), k);
       for (std::size_t g = 0; g < ghost_owner.size(); ++g) part.rank_of[n_nodes + g] = part.rank_of[ghost_owner[g]];
+      if (d.mean_fixed) part.rank_of[n_unknowns - 1] = procs.size - 1;
     }
     // Coefficients at a ghost are those of its boundary node.
     auto extend = [&](const std::vector<double>& v) {
@@ -238,7 +317,7 @@ class Assembly {
     Stopwatch clock;
     stencils.assign(n_nodes, {});
 #pragma omp parallel for schedule(dynamic, 256)
-    for (int i = first; i < last; ++i) stencils[i] = stencil_of(i, options.stencil_size, cloud.metric[i]);
+    for (int i = first; i < last; ++i) stencils[i] = stencil_of(i, options.stencil_size, builder->metric(i));
     s.times.add("stencils", clock.seconds());
   }
 
@@ -359,7 +438,7 @@ class Assembly {
           // the flow, since tau ~ h^2 / (12 k) there).
           const double crosswind = options.crosswind;
           const Vec2 a(d.ax[i], d.ay[i]);
-          const double h = speed / cloud.metric[i].length(a);  // spacing along the flow
+          const double h = speed / builder->metric(i).length(a);  // spacing along the flow
           const double pe = speed * h / (2.0 * d.k[i]);
           const double tau = h * upwind_function(pe) / (2.0 * speed);
           peclet[i] = pe;
@@ -371,6 +450,7 @@ class Assembly {
           if (!std::isfinite(b)) needs_missing_source[i] = 1;
         }
         store(i, st, coef, b);
+        if (d.mean_fixed) rows[i].emplace_back(n_unknowns - 1, sys.scale(i));
       }
       if (dirichlet) {
         sys.fixed[i] = 1;
@@ -383,6 +463,18 @@ class Assembly {
         if (d.bc[i] == NodeBc::Robin) coef[0] += d.alpha[i];
         store(ghost_of[i], st, coef, d.g[i]);
       }
+    }
+    if (d.mean_fixed && part.owns(n_unknowns - 1)) {
+      // The mean's row: sum_i w_i u_i = target sum_i w_i, equilibrated.
+      const int row = n_unknowns - 1;
+      double w_max = 0.0, w_sum = 0.0;
+      for (double w : d.mean_weight) {
+        w_max = std::max(w_max, w);
+        w_sum += w;
+      }
+      for (int i = 0; i < n_nodes; ++i) rows[row].emplace_back(i, d.mean_weight[i] / w_max);
+      rhs(row) = d.mean_target * w_sum / w_max;
+      sys.scale(row) = 1.0 / w_max;
     }
     long long missing = n_nodes;
     for (int i = first; i < last && missing == n_nodes; ++i)
@@ -424,7 +516,9 @@ class Assembly {
     if (ghost_of[i] >= 0) st.insert(st.begin() + 1, ghost_of[i]);
     return st;
   }
-  const Vec2& position(int j) const { return j < n_nodes ? cloud.uv[j] : ghost_pos[j - n_nodes]; }
+  // Node or ghost j in the frame of node i's stencil (the parameters on a flat domain, i's
+  // tangent plane on a surface, which has no ghosts).
+  Vec2 in_frame(int i, int j) const { return j < n_nodes ? builder->local(i, j) : ghost_pos[j - n_nodes]; }
   static double laplace_centre(const ShapeWeights& w) { return -(w.weights(kDxx, 0) + w.weights(kDyy, 0)); }
 
   // A PDE row needs a positive centre weight of -Laplace; where an irregular stencil gives a
@@ -446,11 +540,11 @@ class Assembly {
     // match its neighbourhood, the isotropic metric of its actual spacing (the distance to
     // its 6th nearest node).
     for (int frame = 0; frame < 2 && !done; ++frame) {
-      core::Metric2 metric = cloud.metric[i];
+      core::Metric2 metric = builder->metric(i);
       if (frame == 1) {
         const std::vector<int> near = builder->build(i, 7, core::Metric2());
         double far = 0.0;
-        for (int j : near) far = std::max(far, (cloud.uv[j] - cloud.uv[i]).norm());
+        for (int j : near) far = std::max(far, (in_frame(i, j) - in_frame(i, i)).norm());
         if (!(far > 0.0)) break;
         metric = core::Metric2::isotropic(far / std::sqrt(2.0));
       }
@@ -462,7 +556,7 @@ class Assembly {
         }
         std::vector<Vec2> pts;
         pts.reserve(stencils[i].size());
-        for (int j : stencils[i]) pts.push_back(position(j));
+        for (int j : stencils[i]) pts.push_back(in_frame(i, j));
         // Of the weight widths whose -Laplace centre is positive, the one with the smallest
         // bound of the Taylor remainder, sum_j |w_j| |xi_j|^p (the first term the basis does
         // not reproduce: p = 3 quadratic, 4 cubic, 5 quartic).
@@ -505,8 +599,8 @@ class Assembly {
     if (best_stencil.empty()) {
       // Every attempt was rank deficient: keep the last, reported as failed below.
       std::vector<Vec2> pts;
-      for (int j : stencils[i]) pts.push_back(position(j));
-      weights[i] = wls_weights(pts, cloud.metric[i], m);
+      for (int j : stencils[i]) pts.push_back(in_frame(i, j));
+      weights[i] = wls_weights(pts, builder->metric(i), m);
     } else {
       weights[i] = std::move(best);
       stencils[i] = std::move(best_stencil);

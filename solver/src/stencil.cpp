@@ -1,7 +1,10 @@
 #include "mfp/solver/stencil.hpp"
 
+#include "mfp/core/error.hpp"
 #include "mfp/core/point_index.hpp"
 #include "mfp/core/segment_index.hpp"
+
+#include <nanoflann.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -10,10 +13,105 @@
 namespace mfp::solver {
 
 using core::Vec2;
+using core::Vec3;
+
+namespace {
+struct SpaceAdaptor {
+  const std::vector<Vec3>* points;
+  std::size_t kdtree_get_point_count() const { return points->size(); }
+  double kdtree_get_pt(std::size_t i, std::size_t dim) const { return (*points)[i][static_cast<int>(dim)]; }
+  template <class Box>
+  bool kdtree_get_bbox(Box&) const {
+    return false;
+  }
+};
+using SpaceTree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, SpaceAdaptor>, SpaceAdaptor, 3, std::size_t>;
+
+// A stencil node's surface normal is within about 25 degrees of the centre's: a smooth
+// surface resolved by the cloud turns less than that over a stencil, and a sharp model edge
+// (a fold) of more is not crossed, so that no stencil projects the other face's nodes
+// (which the tangent plane would foreshorten) and the nodes along a fold see one face.
+constexpr double kLikeNormal = 0.9;
+
+// A stencil candidate: its metric distance from the centre, its node and its quadrant.
+struct Candidate {
+  double d;
+  int id;
+  int quadrant;
+};
+
+// Sorts the candidates (nearest first, ties by id), keeps the `want` nearest and scans them
+// for visible ones into `out`; true when the scan stopped with n - 1 of them and one in every
+// quadrant (the selection is then the same as from a longer list).
+template <class Visible>
+bool scan_candidates(std::vector<Candidate>& cand, std::size_t want, int n, Visible visible, std::vector<Candidate>& out) {
+  std::sort(cand.begin(), cand.end(), [](const Candidate& a, const Candidate& b) { return a.d < b.d || (a.d == b.d && a.id < b.id); });
+  if (cand.size() > want) cand.resize(want);
+  out.clear();
+  bool seen[4] = {false, false, false, false};
+  int quadrants_seen = 0;
+  for (const Candidate& c : cand) {
+    if (quadrants_seen == 4 && static_cast<int>(out.size()) >= n - 1) return true;
+    if (!visible(c)) continue;
+    out.push_back(c);
+    if (!seen[c.quadrant]) {
+      seen[c.quadrant] = true;
+      ++quadrants_seen;
+    }
+  }
+  return quadrants_seen == 4 && static_cast<int>(out.size()) >= n - 1;
+}
+
+// The stencil of node i from its visible candidates: the nearest of every quadrant first,
+// then the rest by distance, up to n nodes; centre first, the rest by id.
+std::vector<int> balanced_stencil(int i, int n, const std::vector<Candidate>& visible) {
+  std::vector<int> stencil{i};
+  std::vector<char> taken(visible.size(), 0);
+  for (int quadrant = 0; quadrant < 4 && static_cast<int>(stencil.size()) < n; ++quadrant) {
+    for (std::size_t k = 0; k < visible.size(); ++k)
+      if (visible[k].quadrant == quadrant) {
+        stencil.push_back(visible[k].id);
+        taken[k] = 1;
+        break;
+      }
+  }
+  for (std::size_t k = 0; k < visible.size() && static_cast<int>(stencil.size()) < n; ++k)
+    if (!taken[k]) stencil.push_back(visible[k].id);
+  // Centre first, the rest by id for a canonical order.
+  std::sort(stencil.begin() + 1, stencil.end());
+  return stencil;
+}
+
+// Proper crossing of the segments [p0, p1] and [q0, q1] in the plane.
+bool segments_cross(const Vec2& p0, const Vec2& p1, const Vec2& q0, const Vec2& q1) {
+  auto orient = [](const Vec2& a, const Vec2& b, const Vec2& c) {
+    return (b.x() - a.x()) * (c.y() - a.y()) - (b.y() - a.y()) * (c.x() - a.x());
+  };
+  const double d1 = orient(p0, p1, q0), d2 = orient(p0, p1, q1), d3 = orient(q0, q1, p0), d4 = orient(q0, q1, p1);
+  return ((d1 > 0.0 && d2 < 0.0) || (d1 < 0.0 && d2 > 0.0)) && ((d3 > 0.0 && d4 < 0.0) || (d3 < 0.0 && d4 > 0.0));
+}
+}  // namespace
+
+// The tangent plane of a node on a surface: the orthonormal basis (t1, t2) of the plane
+// normal to n (t1 = e x n for the coordinate axis e least aligned with n, t2 = n x t1) and the
+// node's metric in it, T^T M3 T.
+struct TangentPlane {
+  Vec3 t1, t2, n;
+  core::Metric2 metric;
+};
 
 struct StencilBuilder::Impl {
   core::PointIndex index;
   core::SegmentIndex segments;
+  // Surface clouds: the tangent planes, a k-d tree of the positions, the blocking boundary
+  // segments incident to each node, the longest of them, and which nodes bound the surface.
+  bool surface = false;
+  std::vector<TangentPlane> planes;
+  std::unique_ptr<SpaceAdaptor> adaptor;
+  std::unique_ptr<SpaceTree> tree;
+  std::vector<std::vector<int>> incident;  // per node: the other ends of its blocking segments
+  double longest_segment = 0.0;
+  std::vector<char> boundary_node;
   Impl(const core::Box2& b, std::vector<core::BoundarySegment> segs) : index(b), segments(std::move(segs)) {}
 };
 
@@ -34,9 +132,74 @@ std::vector<core::BoundarySegment> segments_of(const core::PointCloud& c) {
 }
 }  // namespace
 
+namespace {
+TangentPlane tangent_plane(const Vec3& normal, const Eigen::Matrix3d& m3) {
+  TangentPlane t;
+  t.n = normal.normalized();
+  const Vec3 a = t.n.cwiseAbs();
+  const Vec3 e = a.x() <= a.y() && a.x() <= a.z() ? Vec3::UnitX() : a.y() <= a.z() ? Vec3::UnitY() : Vec3::UnitZ();
+  t.t1 = e.cross(t.n).normalized();
+  t.t2 = t.n.cross(t.t1);
+  Eigen::Matrix<double, 3, 2> T;
+  T << t.t1, t.t2;
+  t.metric = core::Metric2::from_matrix(T.transpose() * m3 * T);
+  return t;
+}
+}  // namespace
+
 StencilBuilder::StencilBuilder(const core::PointCloud& cloud)
-    : cloud_(cloud), impl_(std::make_unique<Impl>(bounds_of(cloud), segments_of(cloud))) {
-  for (std::size_t i = 0; i < cloud.size(); ++i) impl_->index.insert(static_cast<int>(i), cloud.uv[i]);
+    : cloud_(cloud),
+      impl_(std::make_unique<Impl>(cloud.patch.empty() ? bounds_of(cloud) : core::Box2::around(Vec2::Zero(), 1.0, 1.0),
+                                   cloud.patch.empty() ? segments_of(cloud) : std::vector<core::BoundarySegment>{})) {
+  Impl& m = *impl_;
+  const std::size_t n = cloud.size();
+  if (cloud.patch.empty()) {
+    for (std::size_t i = 0; i < n; ++i) m.index.insert(static_cast<int>(i), cloud.uv[i]);
+    return;
+  }
+  MFP_CHECK(cloud.surface_normal.size() == n && cloud.metric3.size() == n && cloud.curve_inside.size() == cloud.curve_names.size(),
+            "a surface cloud needs normals, 3D metrics and the curves' inside flags");
+  m.surface = true;
+  m.planes.reserve(n);
+  for (std::size_t i = 0; i < n; ++i) m.planes.push_back(tangent_plane(cloud.surface_normal[i], cloud.metric3[i]));
+  m.adaptor = std::make_unique<SpaceAdaptor>(SpaceAdaptor{&cloud.xyz});
+  m.tree = std::make_unique<SpaceTree>(3, *m.adaptor, nanoflann::KDTreeSingleIndexAdaptorParams(10));
+  m.tree->buildIndex();
+  // A node bounds the surface when one of its curves is no model edge inside it; a segment
+  // between two such nodes blocks stencils.
+  m.boundary_node.assign(n, 0);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (cloud.kind[i] == core::NodeKind::Interior) continue;
+    for (int c : {cloud.curve[i], cloud.curve_prev[i]})
+      if (c >= 0 && !cloud.curve_inside[static_cast<std::size_t>(c)]) m.boundary_node[i] = 1;
+  }
+  m.incident.assign(n, {});
+  for (const auto& seg : cloud.segments) {
+    if (!m.boundary_node[seg[0]] || !m.boundary_node[seg[1]]) continue;
+    m.incident[seg[0]].push_back(seg[1]);
+    m.incident[seg[1]].push_back(seg[0]);
+    m.longest_segment = std::max(m.longest_segment, (cloud.xyz[seg[0]] - cloud.xyz[seg[1]]).norm());
+  }
+}
+
+bool StencilBuilder::on_surface() const { return impl_->surface; }
+
+const core::Metric2& StencilBuilder::metric(int i) const { return impl_->surface ? impl_->planes[i].metric : cloud_.metric[i]; }
+
+Vec2 StencilBuilder::local(int i, int j) const {
+  if (!impl_->surface) return cloud_.uv[j];
+  const TangentPlane& t = impl_->planes[i];
+  const Vec3 d = cloud_.xyz[j] - cloud_.xyz[i];
+  return Vec2(t.t1.dot(d), t.t2.dot(d));
+}
+
+Vec2 StencilBuilder::tangent_components(int i, const Vec3& v) const {
+  MFP_CHECK(impl_->surface, "tangent components on a flat cloud");
+  return Vec2(impl_->planes[i].t1.dot(v), impl_->planes[i].t2.dot(v));
+}
+
+bool StencilBuilder::on_boundary(int i) const {
+  return impl_->surface ? impl_->boundary_node[i] != 0 : cloud_.kind[i] != core::NodeKind::Interior;
 }
 
 StencilBuilder::~StencilBuilder() = default;
@@ -46,14 +209,10 @@ double StencilBuilder::boundary_distance(const Vec2& p, const core::Metric2& m, 
 }
 
 std::vector<int> StencilBuilder::build(int i, int n, const core::Metric2& m) const {
+  if (impl_->surface) return build_on_surface(i, n, m);
   const Vec2 p = cloud_.uv[i];
   const Eigen::Matrix2d L = m.sqrt().matrix();
   const int p_node = cloud_.kind[i] == core::NodeKind::Interior ? -1 : i;
-  struct Candidate {
-    double d;
-    int id;
-    int quadrant;
-  };
   // Quadrant frame: the coordinate axes inside, the tangent and inward normal at the boundary.
   Vec2 axis_a(1.0, 0.0), axis_b(0.0, 1.0);
   if (p_node >= 0 && cloud_.normal[i].squaredNorm() > 0.0) {
@@ -80,41 +239,77 @@ std::vector<int> StencilBuilder::build(int i, int n, const core::Metric2& m) con
       });
       if (cand.size() >= want || cand.size() + 1 >= cloud_.size()) break;
     }
-    std::sort(cand.begin(), cand.end(), [](const Candidate& a, const Candidate& b) { return a.d < b.d || (a.d == b.d && a.id < b.id); });
-    if (cand.size() > want) cand.resize(want);
-    visible.clear();
-    bool seen[4] = {false, false, false, false};
-    int quadrants_seen = 0;
-    for (const Candidate& c : cand) {
-      if (quadrants_seen == 4 && static_cast<int>(visible.size()) >= n - 1) return true;
-      const int q_node = cloud_.kind[c.id] == core::NodeKind::Interior ? -1 : c.id;
-      if (impl_->segments.crosses(p, cloud_.uv[c.id], p_node, q_node)) continue;
-      visible.push_back(c);
-      if (!seen[c.quadrant]) {
-        seen[c.quadrant] = true;
-        ++quadrants_seen;
-      }
-    }
-    return quadrants_seen == 4 && static_cast<int>(visible.size()) >= n - 1;
+    return scan_candidates(
+        cand, want, n,
+        [&](const Candidate& c) {
+          const int q_node = cloud_.kind[c.id] == core::NodeKind::Interior ? -1 : c.id;
+          return !impl_->segments.crosses(p, cloud_.uv[c.id], p_node, q_node);
+        },
+        visible);
   };
   // The 3n nearest suffice for most nodes; the 8n nearest where a quadrant is still empty
   // (at the boundary, and next to abrupt changes of spacing).
   if (!collect(static_cast<std::size_t>(3 * n))) collect(static_cast<std::size_t>(8 * n));
-  std::vector<int> stencil{i};
-  std::vector<char> taken(visible.size(), 0);
-  for (int quadrant = 0; quadrant < 4 && static_cast<int>(stencil.size()) < n; ++quadrant) {
-    for (std::size_t k = 0; k < visible.size(); ++k)
-      if (visible[k].quadrant == quadrant) {
-        stencil.push_back(visible[k].id);
-        taken[k] = 1;
-        break;
+  return balanced_stencil(i, n, visible);
+}
+
+// The surface version of build(): candidates within a ball in space that covers the metric
+// disc, projected onto node i's tangent plane, the same nearest-per-quadrant selection.
+std::vector<int> StencilBuilder::build_on_surface(int i, int n, const core::Metric2& m) const {
+  const Impl& im = *impl_;
+  const TangentPlane& plane = im.planes[i];
+  const Vec3& x0 = cloud_.xyz[i];
+  const Eigen::Matrix2d L = m.sqrt().matrix();
+  // The largest spacing of m: a metric radius R is at most R h_max in space.
+  const double h_max =
+      1.0 / std::sqrt(std::max(1e-300, 0.5 * (m.a() + m.c()) - std::sqrt(0.25 * (m.a() - m.c()) * (m.a() - m.c()) + m.b() * m.b())));
+  std::vector<Candidate> cand;
+  std::vector<std::pair<std::size_t, double>> found;
+  std::vector<int> walls;  // boundary nodes near the centre, whose segments may block
+  auto visible = [&](int j, const Vec2& q) {
+    // No boundary segment of the surface crosses the segment from the centre (0) to q.
+    for (int a : walls)
+      for (int b : im.incident[a]) {
+        if (a == i || b == i || a == j || b == j) continue;
+        if (segments_cross(Vec2::Zero(), q, local(i, a), local(i, b))) return false;
       }
-  }
-  for (std::size_t k = 0; k < visible.size() && static_cast<int>(stencil.size()) < n; ++k)
-    if (!taken[k]) stencil.push_back(visible[k].id);
-  // Centre first, the rest by id for a canonical order.
-  std::sort(stencil.begin() + 1, stencil.end());
-  return stencil;
+    return true;
+  };
+  std::vector<Candidate> seen_ok;
+  // Collects at least `want` candidates and scans them, nearest first, for visible ones;
+  // true when that gives n - 1 of them and one in every quadrant.
+  auto collect = [&](std::size_t want) {
+    double radius = std::sqrt(static_cast<double>(want) / std::numbers::pi) + 1.0;
+    for (int attempt = 0; attempt < 12; ++attempt, radius *= 1.5) {
+      cand.clear();
+      walls.clear();
+      const double reach = radius * h_max + im.longest_segment;
+      const double query[3] = {x0.x(), x0.y(), x0.z()};
+      nanoflann::SearchParams params;
+      params.sorted = false;
+      found.clear();
+      im.tree->radiusSearch(query, reach * reach, found, params);
+      for (const auto& [jj, dist2] : found) {
+        const int j = static_cast<int>(jj);
+        if (im.boundary_node[j]) walls.push_back(j);
+        if (j == i) continue;
+        const Vec3 d = cloud_.xyz[j] - x0;
+        const double dn = plane.n.dot(d);
+        // Not from across a thin part or a fold: within 60 degrees of the plane, a like normal.
+        if (std::abs(dn) > 0.5 * d.norm() || std::abs(plane.n.dot(cloud_.surface_normal[j])) < kLikeNormal) continue;
+        const Vec2 q(plane.t1.dot(d), plane.t2.dot(d));
+        const double dm = (L * q).norm();
+        if (dm > radius) continue;
+        cand.push_back({dm, j, (q.x() >= 0 ? 0 : 1) + (q.y() >= 0 ? 0 : 2)});
+      }
+      if (cand.size() >= want || cand.size() + 1 >= cloud_.size()) break;
+    }
+    std::sort(walls.begin(), walls.end());
+    return scan_candidates(
+        cand, want, n, [&](const Candidate& c) { return walls.empty() || visible(c.id, local(i, c.id)); }, seen_ok);
+  };
+  if (!collect(static_cast<std::size_t>(3 * n))) collect(static_cast<std::size_t>(8 * n));
+  return balanced_stencil(i, n, seen_ok);
 }
 
 }  // namespace mfp::solver

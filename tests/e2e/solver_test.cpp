@@ -45,16 +45,9 @@ SolveRun run_text(const std::string& text, const std::string& name) {
 
 // Observed order in h: the least-squares slope of log(error) against log(h), h = N^(-1/2).
 double fitted_order(const std::vector<SolveRun>& runs) {
-  double sx = 0, sy = 0, sxx = 0, sxy = 0;
-  const double n = static_cast<double>(runs.size());
-  for (const SolveRun& r : runs) {
-    const double x = -0.5 * std::log(static_cast<double>(r.nodes)), y = std::log(r.errors.max_abs);
-    sx += x;
-    sy += y;
-    sxx += x * x;
-    sxy += x * y;
-  }
-  return (n * sxy - sx * sy) / (n * sxx - sx * sx);
+  std::vector<std::pair<std::size_t, double>> points;
+  for (const SolveRun& r : runs) points.emplace_back(r.nodes, r.errors.max_abs);
+  return test::order_in_h(points);
 }
 
 std::vector<SolveRun> refine(const std::string& case_file, const std::string& from, const std::vector<std::string>& to) {

@@ -75,10 +75,9 @@ class CaseReader {
     else read_metric(yaml_.require(root, "", "metric"));
     if (root["generator"]) read_generator(root["generator"]);
     if (model_) {
-      for (const char* k : {"problem", "adapt"})
-        if (root[k])
-          yaml_.fail(root[k], k,
-                     std::string(k) + ": the solver and the adaptive loop run on flat domains; this case's geometry is a surface model");
+      if (root["adapt"])
+        yaml_.fail(root["adapt"], "adapt",
+                   "adapt: the adaptive loop runs on flat domains; a surface model's problem takes mfp solve (docs/surfaces.md)");
       if (case_.generator.refinements > 1)
         yaml_.fail(root["generator"]["refinements"], "generator.refinements",
                    "refinements > 1 (the paper's background sequence) is for flat domains; a surface model is generated in one pass");
@@ -266,7 +265,91 @@ class CaseReader {
   }
 
   std::shared_ptr<Expression> shared_expression(const YAML::Node& n, const std::string& key) {
-    return std::make_shared<Expression>(expression(n, key));
+    // The problem's data on a surface model are functions of x, y, z.
+    return std::make_shared<Expression>(model_ ? expression3(n, key) : expression(n, key));
+  }
+
+  // The curves that bound a surface model, by the names its boundary conditions use: a
+  // model edge's name when the curve is one (used by one patch once: edges used twice are
+  // inside the surface), else "patch.curve"; true for the boundary ones, false for the
+  // edges inside.
+  std::map<std::string, bool> surface_curves() const {
+    std::map<std::string, int> uses;
+    std::map<std::string, bool> out;
+    for (const auto& patch : model_->patches) {
+      std::vector<int> used;
+      for (const auto& loop : patch.trim.loops)
+        for (const auto& u : loop) used.push_back(u.curve);
+      for (const auto& u : patch.trim.cracks) used.push_back(u.curve);
+      for (int ci : used) {
+        const std::string& edge = patch.curve_edge[static_cast<std::size_t>(ci)];
+        if (!edge.empty()) ++uses[edge];
+        else out[patch.id + "." + patch.trim.curves[static_cast<std::size_t>(ci)].id] = true;
+      }
+    }
+    for (const auto& [edge, n] : uses) out[edge] = n < 2;
+    return out;
+  }
+
+  // One entry of problem.boundary: its type, its curves (each given to `curve`, which checks
+  // and records it), its value and, for Robin, alpha.
+  template <class CurveReader>
+  ProblemSpec::Boundary read_condition(const YAML::Node& e, const std::string& key, const ProblemSpec& spec, CurveReader curve) {
+    yaml_.expect_map(e, key, {"curves", "type", "value", "alpha"});
+    ProblemSpec::Boundary bc;
+    bc.where = yaml_.ref(e, key);
+    const std::string type = yaml_.string(yaml_.require(e, key, "type"), key + ".type");
+    if (type == "dirichlet") bc.type = solver::BcType::Dirichlet;
+    else if (type == "neumann") bc.type = solver::BcType::Neumann;
+    else if (type == "robin") bc.type = solver::BcType::Robin;
+    else yaml_.fail(e["type"], key + ".type", "unknown condition '" + type + "'; one of dirichlet, neumann, robin");
+    const YAML::Node curves = yaml_.require(e, key, "curves");
+    yaml_.expect_sequence(curves, key + ".curves");
+    for (std::size_t j = 0; j < curves.size(); ++j) curve(curves[j], YamlReader::index(key + ".curves", j), bc);
+    const YAML::Node value = yaml_.require(e, key, "value");
+    if (value.IsScalar() && value.Scalar() == "exact") {
+      if (!spec.exact) yaml_.fail(value, key + ".value", "value: exact needs problem.exact");
+    } else {
+      bc.value = shared_expression(value, key + ".value");
+    }
+    if (bc.type == solver::BcType::Robin) bc.alpha = shared_expression(yaml_.require(e, key, "alpha"), key + ".alpha");
+    else if (e["alpha"]) yaml_.fail(e["alpha"], key + ".alpha", "alpha is for robin conditions only");
+    return bc;
+  }
+
+  // problem.boundary on a surface model: Dirichlet conditions on the curves that bound the
+  // surface, by name (surface_curves); a closed surface needs none.
+  void read_surface_boundary(const YAML::Node& p, ProblemSpec& spec) {
+    const std::map<std::string, bool> curves = surface_curves();
+    std::string names;
+    for (const auto& [name, bounding] : curves)
+      if (bounding) names += (names.empty() ? "" : ", ") + name;
+    std::map<std::string, std::string> given;
+    const YAML::Node b = p["boundary"];
+    if (b) {
+      yaml_.expect_sequence(b, "problem.boundary");
+      for (std::size_t i = 0; i < b.size(); ++i) {
+        const std::string key = YamlReader::index("problem.boundary", i);
+        spec.boundary.push_back(
+            read_condition(b[i], key, spec, [&](const YAML::Node& n, const std::string& ckey, ProblemSpec::Boundary& bc) {
+              const std::string id = yaml_.string(n, ckey);
+              const auto it = curves.find(id);
+              if (it == curves.end())
+                yaml_.fail(n, ckey,
+                           "no curve of the surface is named '" + id + "' (its boundary curves: " + (names.empty() ? "none" : names) + ")");
+              if (!it->second) yaml_.fail(n, ckey, "'" + id + "' is a model edge inside the surface (used twice), not a boundary");
+              if (given.count(id)) yaml_.fail(n, ckey, "curve '" + id + "' already has a condition (" + given[id] + ")");
+              given[id] = key;
+              bc.curve_names.push_back(id);
+            }));
+        if (const ProblemSpec::Boundary& bc = spec.boundary.back(); bc.type != solver::BcType::Dirichlet)
+          yaml_.fail(b[i]["type"], key + ".type",
+                     std::string(solver::to_string(bc.type)) + " conditions on surface models are not supported yet; give dirichlet");
+      }
+    }
+    for (const auto& [name, bounding] : curves)
+      if (bounding && !given.count(name))
+        yaml_.fail(b ? b : p, "problem.boundary", "boundary curve '" + name + "' of the surface has no condition");
   }
 
   void read_problem(const YAML::Node& p) {
@@ -290,9 +373,12 @@ class CaseReader {
       if (spec.pde != ProblemSpec::Pde::ConvectionDiffusion)
         yaml_.fail(p["velocity"], "problem.velocity", "a velocity needs pde: convection_diffusion");
       const YAML::Node v = p["velocity"];
-      if (!v.IsSequence() || v.size() != 2) yaml_.fail(v, "problem.velocity", "expected [a_x, a_y]");
+      const std::size_t dims = model_ ? 3 : 2;
+      if (!v.IsSequence() || v.size() != dims)
+        yaml_.fail(v, "problem.velocity", model_ ? "expected [a_x, a_y, a_z] on a surface model" : "expected [a_x, a_y]");
       spec.velocity_x = shared_expression(v[0], "problem.velocity[0]");
       spec.velocity_y = shared_expression(v[1], "problem.velocity[1]");
+      if (model_) spec.velocity_z = shared_expression(v[2], "problem.velocity[2]");
     } else if (spec.pde == ProblemSpec::Pde::ConvectionDiffusion) {
       yaml_.fail(p, "problem.velocity", "pde: convection_diffusion needs a velocity [a_x, a_y]");
     }
@@ -300,40 +386,24 @@ class CaseReader {
     if (p["source"]) spec.source = shared_expression(p["source"], "problem.source");
     if (p["exact"]) spec.exact = shared_expression(p["exact"], "problem.exact");
 
+    if (model_) {
+      read_surface_boundary(p, spec);
+      case_.problem = std::move(spec);
+      return;
+    }
     const YAML::Node b = yaml_.require(p, "problem", "boundary");
     yaml_.expect_sequence(b, "problem.boundary");
     std::map<int, std::string> given;
     for (std::size_t i = 0; i < b.size(); ++i) {
       const std::string key = YamlReader::index("problem.boundary", i);
-      const YAML::Node e = b[i];
-      yaml_.expect_map(e, key, {"curves", "type", "value", "alpha"});
-      ProblemSpec::Boundary bc;
-      bc.where = yaml_.ref(e, key);
-      const std::string type = yaml_.string(yaml_.require(e, key, "type"), key + ".type");
-      if (type == "dirichlet") bc.type = solver::BcType::Dirichlet;
-      else if (type == "neumann") bc.type = solver::BcType::Neumann;
-      else if (type == "robin") bc.type = solver::BcType::Robin;
-      else yaml_.fail(e["type"], key + ".type", "unknown condition '" + type + "'; one of dirichlet, neumann, robin");
-      const YAML::Node curves = yaml_.require(e, key, "curves");
-      yaml_.expect_sequence(curves, key + ".curves");
-      for (std::size_t j = 0; j < curves.size(); ++j) {
-        const std::string ckey = YamlReader::index(key + ".curves", j);
-        const std::string id = yaml_.string(curves[j], ckey);
+      spec.boundary.push_back(read_condition(b[i], key, spec, [&](const YAML::Node& n, const std::string& ckey, ProblemSpec::Boundary& bc) {
+        const std::string id = yaml_.string(n, ckey);
         const int ci = geometry_.find_curve(id);
-        if (ci < 0) yaml_.fail(curves[j], ckey, "no curve has the id '" + id + "'");
-        if (given.count(ci)) yaml_.fail(curves[j], ckey, "curve '" + id + "' already has a condition (" + given[ci] + ")");
+        if (ci < 0) yaml_.fail(n, ckey, "no curve has the id '" + id + "'");
+        if (given.count(ci)) yaml_.fail(n, ckey, "curve '" + id + "' already has a condition (" + given[ci] + ")");
         given[ci] = key;
         bc.curves.push_back(ci);
-      }
-      const YAML::Node value = yaml_.require(e, key, "value");
-      if (value.IsScalar() && value.Scalar() == "exact") {
-        if (!spec.exact) yaml_.fail(value, key + ".value", "value: exact needs problem.exact");
-      } else {
-        bc.value = shared_expression(value, key + ".value");
-      }
-      if (bc.type == solver::BcType::Robin) bc.alpha = shared_expression(yaml_.require(e, key, "alpha"), key + ".alpha");
-      else if (e["alpha"]) yaml_.fail(e["alpha"], key + ".alpha", "alpha is for robin conditions only");
-      spec.boundary.push_back(std::move(bc));
+      }));
     }
     // Every curve of the boundary needs a condition.
     std::vector<int> used;
@@ -371,6 +441,8 @@ class CaseReader {
     if (g["stabilization"])
       o.stabilization = choice("stabilization", {"fic", "none"}) == 0 ? solver::Stabilization::Fic : solver::Stabilization::None;
     if (g["source"]) o.source = choice("source", {"mean", "point"}) == 0 ? solver::SourceRule::Mean : solver::SourceRule::Point;
+    if (model_ && g["source"] && o.source == solver::SourceRule::Mean)
+      yaml_.fail(g["source"], "solver.source", "source: mean is for flat domains; a surface model's rows take the point values");
     if (g["stencil_size"]) o.stencil_size = yaml_.small_integer(g["stencil_size"], "solver.stencil_size");
     if (g["max_iterations"]) o.max_iterations = yaml_.small_integer(g["max_iterations"], "solver.max_iterations");
     if (g["direct_limit"])

@@ -12,13 +12,48 @@ solver::ScalarFunction wrap(const std::shared_ptr<Expression>& e) {
 }
 }  // namespace
 
-solver::Problem make_problem(const Case& c) {
+namespace {
+solver::SpaceFunction wrap3(const std::shared_ptr<Expression>& e) {
+  if (!e) return {};
+  return [e](const core::Vec3& x) { return (*e)(x.x(), x.y(), x.z()); };
+}
+
+// A surface model's problem: its data in space, its Dirichlet conditions on the cloud's
+// curves of the same names.
+void make_surface_problem(const ProblemSpec& spec, const core::PointCloud* cloud, solver::Problem& p) {
+  solver::SurfaceData& s = p.surface;
+  s.diffusion = wrap3(spec.diffusion);
+  s.velocity_x = wrap3(spec.velocity_x);
+  s.velocity_y = wrap3(spec.velocity_y);
+  s.velocity_z = wrap3(spec.velocity_z);
+  s.reaction = wrap3(spec.reaction);
+  s.source = wrap3(spec.source);
+  s.exact = wrap3(spec.exact);
+  if (!cloud) return;
+  p.conditions.resize(cloud->curve_names.size());
+  for (const auto& bc : spec.boundary) {
+    solver::CurveCondition cond;
+    cond.type = solver::BcType::Dirichlet;
+    cond.where = bc.where;
+    cond.value_in_space = wrap3(bc.value ? bc.value : spec.exact);
+    for (const std::string& name : bc.curve_names)
+      for (std::size_t ci = 0; ci < cloud->curve_names.size(); ++ci)
+        if (cloud->curve_names[ci] == name) p.conditions[ci] = cond;
+  }
+}
+}  // namespace
+
+solver::Problem make_problem(const Case& c, const core::PointCloud* cloud) {
   MFP_CHECK(c.problem.has_value(), "make_problem needs a problem section");
   const ProblemSpec& spec = *c.problem;
   solver::Problem p;
   p.where = spec.where;
   p.diffusion_where = spec.diffusion_where;
   p.source_where = spec.source ? spec.source->where() : spec.where;
+  if (c.surface()) {
+    make_surface_problem(spec, cloud, p);
+    return p;
+  }
   p.diffusion = spec.diffusion ? wrap(spec.diffusion) : solver::ScalarFunction([](const core::Vec2&) { return 1.0; });
   p.velocity_x = wrap(spec.velocity_x);
   p.velocity_y = wrap(spec.velocity_y);
@@ -62,7 +97,9 @@ solver::Problem make_problem(const Case& c) {
 std::vector<double> exact_at(const Case& c, const core::PointCloud& cloud) {
   MFP_CHECK(c.problem && c.problem->exact, "exact_at needs problem.exact");
   std::vector<double> out(cloud.size());
-  for (std::size_t i = 0; i < cloud.size(); ++i) out[i] = (*c.problem->exact)(cloud.uv[i].x(), cloud.uv[i].y());
+  const Expression& u = *c.problem->exact;
+  for (std::size_t i = 0; i < cloud.size(); ++i)
+    out[i] = c.surface() ? u(cloud.xyz[i].x(), cloud.xyz[i].y(), cloud.xyz[i].z()) : u(cloud.uv[i].x(), cloud.uv[i].y());
   return out;
 }
 

@@ -30,6 +30,14 @@ struct PointCloud {
   std::vector<std::string> patch_names;
   // The discretised boundary: segments between node ids, domain on the left.
   std::vector<std::array<int, 2>> segments;
+  // On surface models (empty for a flat domain), per node: the unit normal of the support
+  // surface (r_u x r_v normalised; at a pole its limit) and the 3D metric whose restriction to
+  // the tangent plane is the node's surface metric (the solver works in tangent planes);
+  // per curve: 1 when the curve is a model edge inside the surface (shared by two patches,
+  // or a seam a patch uses twice), which is no boundary of the surface.
+  std::vector<Vec3> surface_normal;
+  std::vector<Eigen::Matrix3d> metric3;
+  std::vector<char> curve_inside;
 
   std::size_t size() const { return uv.size(); }
   std::size_t count(NodeKind k) const;

@@ -3,6 +3,11 @@
 // with, per boundary curve, u = g (Dirichlet), k du/dn = g (Neumann, n the outward normal)
 // or k du/dn + alpha u = g (Robin). Coefficients are functions of the position; the solver
 // samples them at the nodes, one node after another, before any parallel work.
+// On a surface cloud (PointCloud::patch not empty) the operator is the surface one,
+// -div_S(k grad_S u) + a . grad_S u + c u = f, its data are functions of the position in
+// space (Problem::surface), the velocity is projected onto the tangent planes, boundary
+// conditions are Dirichlet on the curves that bound the surface, and a closed surface
+// without reaction is solved with the mean of u fixed (docs/surfaces.md).
 #pragma once
 
 #include "mfp/core/error.hpp"
@@ -17,7 +22,10 @@
 namespace mfp::solver {
 
 using core::Vec2;
+using core::Vec3;
 using ScalarFunction = std::function<double(const Vec2&)>;
+// A function of the position in space (data on surface models).
+using SpaceFunction = std::function<double(const Vec3&)>;
 // A boundary datum may depend on the outward normal (k du/dn of an exact solution).
 using BoundaryFunction = std::function<double(const Vec2& p, const Vec2& normal)>;
 
@@ -26,9 +34,16 @@ constexpr const char* to_string(BcType t) { return t == BcType::Dirichlet ? "dir
 
 struct CurveCondition {
   BcType type = BcType::Dirichlet;
-  BoundaryFunction value;  // g
-  ScalarFunction alpha;    // Robin coefficient (Robin only)
+  BoundaryFunction value;        // g
+  ScalarFunction alpha;          // Robin coefficient (Robin only)
+  SpaceFunction value_in_space;  // g on a surface model (Dirichlet)
   core::SourceRef where;
+};
+
+// The data of a problem on a surface model, as functions of (x, y, z); empty functions are
+// k = 1 and a, c, f = 0.
+struct SurfaceData {
+  SpaceFunction diffusion, velocity_x, velocity_y, velocity_z, reaction, source, exact;
 };
 
 struct Problem {
@@ -38,6 +53,7 @@ struct Problem {
   ScalarFunction reaction;  // c (empty: zero)
   ScalarFunction source;    // f (empty: zero)
   ScalarFunction exact;     // optional: enables error norms
+  SurfaceData surface;      // the data on a surface cloud (the flat functions above are then unused)
   // One condition per curve index of the cloud (curve_names); every boundary curve needs one.
   std::vector<std::optional<CurveCondition>> conditions;
   core::SourceRef where;            // the problem section

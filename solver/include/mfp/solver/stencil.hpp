@@ -23,15 +23,30 @@ class StencilBuilder {
 
   // The stencil of node i with n nodes (fewer when fewer are reachable), centre first,
   // deterministic (ties by node id). Thread-safe.
-  std::vector<int> build(int i, int n) const { return build(i, n, cloud_.metric[i]); }
+  std::vector<int> build(int i, int n) const { return build(i, n, metric(i)); }
   // The same in another metric (the solver's fallback for nodes whose own metric does not
   // match their neighbourhood).
   std::vector<int> build(int i, int n, const core::Metric2& metric) const;
   // The metric distance (in m) from p to the nearest boundary or crack segment, or +infinity
-  // when none is within `radius` metric units. Thread-safe.
+  // when none is within `radius` metric units (flat domains). Thread-safe.
   double boundary_distance(const core::Vec2& p, const core::Metric2& m, double radius) const;
 
+  // Whether the cloud lies on a surface model (then the frames below are tangent planes).
+  bool on_surface() const;
+  // Node i's metric in the frame of its stencil: PointCloud::metric on a flat domain, the
+  // restriction of PointCloud::metric3 to the tangent plane on a surface.
+  const core::Metric2& metric(int i) const;
+  // The coordinates of node j in the frame of node i: its parameters on a flat domain, its
+  // projection onto i's tangent plane (origin at node i) on a surface.
+  core::Vec2 local(int i, int j) const;
+  // The components of a vector in space along node i's tangent basis (surface clouds).
+  core::Vec2 tangent_components(int i, const core::Vec3& v) const;
+  // Whether node i lies on a boundary of the surface (a curve that is not a shared model edge
+  // or seam); on a flat domain, whether it is a boundary node.
+  bool on_boundary(int i) const;
+
  private:
+  std::vector<int> build_on_surface(int i, int n, const core::Metric2& metric) const;
   struct Impl;
   const core::PointCloud& cloud_;
   std::unique_ptr<Impl> impl_;

@@ -33,9 +33,10 @@ struct MetricSpec {
 struct ProblemSpec {
   enum class Pde { Poisson, ConvectionDiffusion };
   Pde pde = Pde::Poisson;
-  std::shared_ptr<Expression> diffusion, velocity_x, velocity_y, reaction, source, exact;
+  std::shared_ptr<Expression> diffusion, velocity_x, velocity_y, velocity_z, reaction, source, exact;
   struct Boundary {
-    std::vector<int> curves;
+    std::vector<int> curves;               // flat domains: curve indices
+    std::vector<std::string> curve_names;  // surface models: the bounding curves' names
     solver::BcType type = solver::BcType::Dirichlet;
     std::shared_ptr<Expression> value;  // empty when the value is `exact`
     std::shared_ptr<Expression> alpha;  // Robin
@@ -96,7 +97,10 @@ Case parse_case(const std::string& text, const std::string& path);
 // The solver's Problem for this case (requires `problem:`). Boundary values `exact` become
 // u (Dirichlet), k du/dn (Neumann) and k du/dn + alpha u (Robin) of the exact solution, with
 // du/dn by fourth-order central differences of the expression (step 1e-3 x the case size).
-solver::Problem make_problem(const Case& c);
+// On a surface model the data are functions of (x, y, z) (Problem::surface) and the
+// conditions are matched to the cloud's curves by name: give the generated cloud (without
+// it the conditions stay unset).
+solver::Problem make_problem(const Case& c, const core::PointCloud* cloud = nullptr);
 // The exact solution at every node of the cloud (requires problem.exact).
 std::vector<double> exact_at(const Case& c, const core::PointCloud& cloud);
 

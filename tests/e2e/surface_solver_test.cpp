@@ -1,0 +1,176 @@
+// The finite point method on surface models (docs/surfaces.md): the Laplace-Beltrami
+// operator on closed, trimmed and multi-patch surfaces, refined four times; no loss of
+// accuracy next to shared model edges, seams and poles; stencils that cross shared edges
+// but not a hole; the mean of a closed surface's solution.
+#include "mfp/io/case.hpp"
+#include "mfp/io/generate.hpp"
+#include "mfp/solver/solver.hpp"
+#include "mfp/solver/stencil.hpp"
+#include "support.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+namespace mfp {
+namespace {
+
+struct SurfaceRun {
+  io::GeneratedCase g;
+  solver::Solution s;
+  std::vector<double> exact;
+  solver::ErrorNorms errors;
+  // The largest nodal error within two spacings of a node on a model edge inside the surface
+  // (a shared edge, a seam) or at a pole, and elsewhere.
+  double near_edges = 0.0, elsewhere = 0.0;
+};
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::string replaced(std::string text, const std::string& from, const std::string& to) {
+  const auto at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  if (at != std::string::npos) text.replace(at, from.size(), to);
+  return text;
+}
+
+SurfaceRun run_surface(const std::string& text) {
+  const auto dir = test::temp_dir("surface-solver");
+  const io::Case c = io::read_case(test::write_file(dir / "case.yaml", text));
+  SurfaceRun r;
+  r.g = io::generate(c);
+  const core::PointCloud& cloud = r.g.result.cloud;
+  r.s = solver::solve(cloud, io::make_problem(c, &cloud), c.solver);
+  EXPECT_TRUE(r.s.summary.converged) << r.s.summary.message;
+  r.exact = io::exact_at(c, cloud);
+  r.errors = solver::error_norms(r.s.u, r.exact);
+  const solver::StencilBuilder frames(cloud);
+  std::vector<int> edge_nodes;
+  for (std::size_t i = 0; i < cloud.size(); ++i)
+    if (cloud.kind[i] != core::NodeKind::Interior && !frames.on_boundary(static_cast<int>(i))) edge_nodes.push_back(static_cast<int>(i));
+  for (std::size_t i = 0; i < cloud.size(); ++i) {
+    const double h = 1.0 / std::sqrt(cloud.metric3[i](0, 0));  // isotropic metrics
+    bool near = false;
+    for (int e : edge_nodes)
+      if ((cloud.xyz[e] - cloud.xyz[i]).norm() < 2.0 * h) {
+        near = true;
+        break;
+      }
+    const double err = std::abs(r.s.u[i] - r.exact[i]);
+    (near ? r.near_edges : r.elsewhere) = std::max(near ? r.near_edges : r.elsewhere, err);
+  }
+  return r;
+}
+
+// The least-squares slope of log(max error) against log(h), h = N^(-1/2).
+double fitted_order(const std::vector<SurfaceRun>& runs) {
+  std::vector<std::pair<std::size_t, double>> points;
+  for (const SurfaceRun& r : runs) points.emplace_back(r.g.result.cloud.size(), r.errors.max_abs);
+  return test::order_in_h(points);
+}
+
+std::vector<SurfaceRun> refine(const std::string& case_file, const std::string& from, const std::vector<std::string>& to) {
+  const std::string text = slurp(test::source_path(case_file));
+  std::vector<SurfaceRun> runs;
+  for (const std::string& t : to) runs.push_back(run_surface(replaced(text, from, t)));
+  return runs;
+}
+
+void expect_second_order(const std::vector<SurfaceRun>& runs, bool has_edges) {
+  const double order = fitted_order(runs);
+  ::testing::Test::RecordProperty("order", std::to_string(order));
+  EXPECT_GE(order, 1.8);
+  for (const SurfaceRun& r : runs) {
+    EXPECT_EQ(r.s.summary.stencils_failed, 0u);
+    if (has_edges) {
+      ASSERT_GT(r.near_edges, 0.0);
+      EXPECT_LE(r.near_edges, 3.0 * r.elsewhere) << r.g.result.cloud.size() << " nodes";
+    }
+  }
+}
+
+TEST(SurfaceSolver, LaplaceBeltramiOnTheSphereOfTwoPatchesIsSecondOrder) {
+  expect_second_order(refine("cases/surfaces/sphere.yaml", "h: 0.1", {"h: 0.2", "h: 0.1", "h: 0.05", "h: 0.025"}), true);
+}
+
+TEST(SurfaceSolver, LaplaceBeltramiOnTheTorusIsSecondOrder) {
+  expect_second_order(refine("cases/surfaces/torus.yaml", "h: 0.08", {"h: 0.16", "h: 0.08", "h: 0.04", "h: 0.02"}), true);
+}
+
+TEST(SurfaceSolver, ATrimmedNurbsPatchWithAHoleIsSecondOrder) {
+  const auto runs = refine("cases/surfaces/trimmed-panel.yaml", "h: 0.05", {"h: 0.1", "h: 0.05", "h: 0.025", "h: 0.0125"});
+  expect_second_order(runs, false);
+  EXPECT_LT(runs.back().errors.max_abs, 1e-5);
+}
+
+TEST(SurfaceSolver, AMultiPatchModelWithTwelveSharedEdgesIsSecondOrder) {
+  const std::string h = "h: 0.07 + 0.03 * x";
+  expect_second_order(refine("cases/surfaces/sphere-patches.yaml", h,
+                             {"h: 2 * (0.07 + 0.03 * x)", h, "h: (0.07 + 0.03 * x) / 2", "h: (0.07 + 0.03 * x) / 4"}),
+                      true);
+}
+
+// The stencils of nodes next to a meridian take nodes of both sectors; on the panel, no
+// stencil's chord (in the patch's parameters) passes through the hole.
+TEST(SurfaceSolver, StencilsCrossSharedEdgesButNotAHole) {
+  {
+    const std::string text = slurp(test::source_path("cases/surfaces/sphere-patches.yaml"));
+    const auto dir = test::temp_dir("surface-stencils");
+    const io::Case c = io::read_case(test::write_file(dir / "case.yaml", text));
+    const io::GeneratedCase g = io::generate(c);
+    const core::PointCloud& cloud = g.result.cloud;
+    const solver::StencilBuilder builder(cloud);
+    std::size_t crossing = 0, interior = 0;
+    for (std::size_t i = 0; i < cloud.size(); ++i) {
+      if (cloud.kind[i] != core::NodeKind::Interior) continue;
+      ++interior;
+      std::set<int> patches;
+      for (int j : builder.build(static_cast<int>(i), 12)) patches.insert(cloud.patch[j]);
+      crossing += patches.size() > 1;
+    }
+    // The nodes within about a stencil's reach of the twelve edges: a tenth of the sphere.
+    EXPECT_GT(crossing, interior / 20);
+  }
+  const std::string text = slurp(test::source_path("cases/surfaces/trimmed-panel.yaml"));
+  const auto dir = test::temp_dir("surface-stencils-hole");
+  const io::Case c = io::read_case(test::write_file(dir / "case.yaml", text));
+  const io::GeneratedCase g = io::generate(c);
+  const core::PointCloud& cloud = g.result.cloud;
+  const solver::StencilBuilder builder(cloud);
+  const core::Vec2 centre(0.5, 0.5);
+  std::size_t near_hole = 0;
+  for (std::size_t i = 0; i < cloud.size(); ++i) {
+    if (cloud.kind[i] != core::NodeKind::Interior || (cloud.uv[i] - centre).norm() > 0.3) continue;
+    ++near_hole;
+    for (int j : builder.build(static_cast<int>(i), 12)) {
+      // The closest point of the chord to the hole's centre stays outside the hole.
+      const core::Vec2 a = cloud.uv[i], d = cloud.uv[j] - a;
+      const double t = std::clamp((centre - a).dot(d) / std::max(1e-300, d.squaredNorm()), 0.0, 1.0);
+      EXPECT_GT((a + t * d - centre).norm(), 0.2 - 1e-3) << "node " << i << " sees " << j << " through the hole";
+    }
+  }
+  EXPECT_GT(near_hole, 20u);
+}
+
+// A closed surface without reaction: u is fixed by its mean, so the same source with an
+// exact solution shifted by a constant gives the solution shifted by that constant.
+TEST(SurfaceSolver, AClosedSurfaceTakesTheMeanOfTheExactSolution) {
+  const std::string text = slurp(test::source_path("cases/surfaces/sphere.yaml"));
+  const SurfaceRun a = run_surface(replaced(text, "h: 0.1", "h: 0.2"));
+  const SurfaceRun b =
+      run_surface(replaced(replaced(text, "h: 0.1", "h: 0.2"), "exact: x * y * z + 2 * x + 1", "exact: x * y * z + 2 * x + 6"));
+  ASSERT_EQ(a.s.u.size(), b.s.u.size());
+  for (std::size_t i = 0; i < a.s.u.size(); ++i) EXPECT_NEAR(b.s.u[i] - a.s.u[i], 5.0, 1e-9);
+  EXPECT_LT(a.errors.max_abs, 0.05);
+}
+
+}  // namespace
+}  // namespace mfp
