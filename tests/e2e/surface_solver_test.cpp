@@ -118,6 +118,18 @@ TEST(SurfaceSolver, AMultiPatchModelWithTwelveSharedEdgesIsSecondOrder) {
                       true);
 }
 
+// Convection-diffusion with the streamline stabilisation active (cell Peclet 5 to 1.25): the
+// velocity's tangential part and the FIC terms in the tangent planes.
+TEST(SurfaceSolver, ConvectionDiffusionOnTheSphereConverges) {
+  const auto runs = refine("cases/surfaces/sphere-transport.yaml", "h: 0.05", {"h: 0.1", "h: 0.05", "h: 0.025"});
+  const double order = fitted_order(runs);
+  RecordProperty("order", std::to_string(order));
+  EXPECT_GE(order, 1.7);
+  EXPECT_GT(runs.front().s.summary.stabilized_nodes, runs.front().s.summary.nodes / 2);
+  EXPECT_GT(runs.front().s.summary.max_peclet, 4.0);
+  EXPECT_LT(runs.back().errors.max_abs, 5e-3);
+}
+
 // The stencils of nodes next to a meridian take nodes of both sectors; on the panel, no
 // stencil's chord (in the patch's parameters) passes through the hole.
 TEST(SurfaceSolver, StencilsCrossSharedEdgesButNotAHole) {
