@@ -129,19 +129,24 @@ NodeData sample_on_surface(const core::PointCloud& cloud, const Problem& problem
             curve < static_cast<int>(problem.conditions.size()) && problem.conditions[curve] ? &*problem.conditions[curve] : nullptr;
         if (cond == nullptr)
           throw InputError(problem.where.child("boundary"), "boundary curve '" + cloud.curve_names[curve] + "' has no condition");
-        MFP_CHECK(cond->type == BcType::Dirichlet && cond->value_in_space, "surface models take Dirichlet conditions in space");
-        chosen = cond;
+        MFP_CHECK(static_cast<bool>(cond->value_in_space), "a condition on a surface model needs its value in space");
+        // At a joint of two curves the stronger condition wins: Dirichlet, then Robin, then Neumann.
+        auto rank = [](BcType t) { return t == BcType::Dirichlet ? 0 : (t == BcType::Robin ? 1 : 2); };
+        if (!chosen || rank(cond->type) < rank(chosen->type)) chosen = cond;
       }
       MFP_CHECK(chosen != nullptr, "a boundary node of the surface without a boundary curve");
-      d.bc[i] = NodeBc::Dirichlet;
-      d.g[i] = chosen->value_in_space(x);
-      any_fixing = true;
-      try {
-        d.f[i] = value(sd.source, x, 0.0);
-      } catch (const InputError&) {
-        d.f[i] = std::numeric_limits<double>::quiet_NaN();
+      d.bc[i] = node_bc(chosen->type);
+      d.g[i] = chosen->value_in_space(x, stencils.in_space(static_cast<int>(i), stencils.conormal(static_cast<int>(i))));
+      if (chosen->type == BcType::Robin) d.alpha[i] = chosen->alpha_in_space(x);
+      if (chosen->type != BcType::Neumann) any_fixing = true;
+      if (chosen->type == BcType::Dirichlet) {
+        try {
+          d.f[i] = value(sd.source, x, 0.0);
+        } catch (const InputError&) {
+          d.f[i] = std::numeric_limits<double>::quiet_NaN();
+        }
+        continue;
       }
-      continue;
     }
     const Vec3 a(value(sd.velocity_x, x, 0.0), value(sd.velocity_y, x, 0.0), value(sd.velocity_z, x, 0.0));
     const Vec2 at = stencils.tangent_components(static_cast<int>(i), a);
@@ -281,9 +286,11 @@ class Assembly {
     ghost_of.assign(n_nodes, -1);
     for (int i = 0; i < n_nodes; ++i) {
       if (d.bc[i] == NodeBc::Neumann || d.bc[i] == NodeBc::Robin) {
-        const Vec2& nrm = cloud.normal[i];
+        // On a surface the ghost stands in its node's tangent plane (only its node's stencil
+        // takes it), along the conormal.
+        const Vec2 nrm = normal_of(i);
         ghost_of[i] = n_nodes + static_cast<int>(ghost_pos.size());
-        ghost_pos.push_back(cloud.uv[i] + nrm / cloud.metric[i].length(nrm));
+        ghost_pos.push_back(builder->local(i, i) + nrm / builder->metric(i).length(nrm));
         ghost_owner.push_back(i);
       }
     }
@@ -458,7 +465,7 @@ class Assembly {
         coef[0] = 1.0;
         store(i, st, coef, d.g[i]);
       } else if (ghost_of[i] >= 0) {
-        const Vec2& nrm = cloud.normal[i];
+        const Vec2 nrm = normal_of(i);
         for (int j = 0; j < n; ++j) coef[j] = d.k[i] * (nrm.x() * W(kDx, j) + nrm.y() * W(kDy, j));
         if (d.bc[i] == NodeBc::Robin) coef[0] += d.alpha[i];
         store(ghost_of[i], st, coef, d.g[i]);
@@ -516,6 +523,9 @@ class Assembly {
     if (ghost_of[i] >= 0) st.insert(st.begin() + 1, ghost_of[i]);
     return st;
   }
+  // The outward normal of a boundary node in its frame: the normal in the parameters of a
+  // flat domain, the conormal in the tangent plane of a surface.
+  Vec2 normal_of(int i) const { return builder->on_surface() ? builder->conormal(i) : cloud.normal[i]; }
   // Node or ghost j in the frame of node i's stencil (the parameters on a flat domain, i's
   // tangent plane on a surface, which has no ghosts).
   Vec2 in_frame(int i, int j) const { return j < n_nodes ? builder->local(i, j) : ghost_pos[j - n_nodes]; }

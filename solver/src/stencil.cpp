@@ -112,6 +112,7 @@ struct StencilBuilder::Impl {
   std::vector<std::vector<int>> incident;  // per node: the other ends of its blocking segments
   double longest_segment = 0.0;
   std::vector<char> boundary_node;
+  std::vector<Vec2> conormal;  // per node, in its tangent basis (zero off the boundary)
   Impl(const core::Box2& b, std::vector<core::BoundarySegment> segs) : index(b), segments(std::move(segs)) {}
 };
 
@@ -180,6 +181,33 @@ StencilBuilder::StencilBuilder(const core::PointCloud& cloud)
     m.incident[seg[1]].push_back(seg[0]);
     m.longest_segment = std::max(m.longest_segment, (cloud.xyz[seg[0]] - cloud.xyz[seg[1]]).norm());
   }
+  // The conormal of a boundary node: normal in its plane to the chord between its two
+  // boundary neighbours (to the one segment at an end), turned away from the nearest nodes
+  // that are not on the boundary.
+  m.conormal.assign(n, Vec2::Zero());
+  std::vector<std::size_t> near(16);
+  std::vector<double> dist2(16);
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto& nb = m.incident[i];
+    if (!m.boundary_node[i] || nb.empty()) continue;
+    const int ii = static_cast<int>(i);
+    const Vec2 t = nb.size() >= 2 ? Vec2(local(ii, nb[1]) - local(ii, nb[0])) : local(ii, nb[0]);
+    Vec2 c(t.y(), -t.x());
+    const double query[3] = {cloud.xyz[i].x(), cloud.xyz[i].y(), cloud.xyz[i].z()};
+    const std::size_t found = m.tree->knnSearch(query, std::min<std::size_t>(16, n), near.data(), dist2.data());
+    Vec2 inside = Vec2::Zero();
+    for (std::size_t k = 0; k < found; ++k)
+      if (!m.boundary_node[near[k]]) inside += local(ii, static_cast<int>(near[k]));
+    if (c.dot(inside) > 0.0) c = -c;
+    if (c.norm() > 0.0) m.conormal[i] = c.normalized();
+  }
+}
+
+Vec2 StencilBuilder::conormal(int i) const { return impl_->surface ? impl_->conormal[i] : Vec2::Zero(); }
+
+Vec3 StencilBuilder::in_space(int i, const Vec2& v) const {
+  MFP_CHECK(impl_->surface, "in_space on a flat cloud");
+  return v.x() * impl_->planes[i].t1 + v.y() * impl_->planes[i].t2;
 }
 
 bool StencilBuilder::on_surface() const { return impl_->surface; }

@@ -111,6 +111,30 @@ TEST(SurfaceSolver, ATrimmedNurbsPatchWithAHoleIsSecondOrder) {
   EXPECT_LT(runs.back().errors.max_abs, 1e-5);
 }
 
+// Neumann and Robin conditions along the conormal (a ghost node in the tangent plane), on
+// the hole and on one side of the trimmed panel.
+TEST(SurfaceSolver, FluxConditionsOnATrimmedPatchAreSecondOrder) {
+  const auto runs = refine("cases/surfaces/panel-flux.yaml", "h: 0.05", {"h: 0.1", "h: 0.05", "h: 0.025", "h: 0.0125"});
+  expect_second_order(runs, false);
+  EXPECT_GT(runs.back().s.summary.ghost_nodes, 100u);
+  EXPECT_LT(runs.back().errors.max_abs, 5e-5);
+}
+
+// A surface with a boundary but only a flux condition on it (a hemisphere, Neumann on the
+// rim) is, like a closed one, solved with the mean of u fixed.
+TEST(SurfaceSolver, AFluxOnlyBoundaryTakesTheMeanOfTheExactSolution) {
+  const std::string text = slurp(test::source_path("cases/surfaces/sphere.yaml"));
+  std::string hemi =
+      replaced(text, "    - {id: s, surface: south, pole: v_min, sides: {u_min: seam_s, u_max: seam_s, v_max: equator}}\n", "");
+  hemi = replaced(hemi, "exact: x * y * z + 2 * x + 1",
+                  "exact: x * y * z + 2 * x + 1\n  boundary:\n    - {curves: [equator], type: neumann, value: exact}");
+  std::vector<SurfaceRun> runs;
+  for (const char* h : {"h: 0.1", "h: 0.05", "h: 0.025"}) runs.push_back(run_surface(replaced(hemi, "h: 0.1", h)));
+  EXPECT_GE(fitted_order(runs), 1.8);
+  EXPECT_GT(runs.back().s.summary.ghost_nodes, 200u);
+  EXPECT_LT(runs.back().errors.max_abs, 1e-3);
+}
+
 TEST(SurfaceSolver, AMultiPatchModelWithTwelveSharedEdgesIsSecondOrder) {
   const std::string h = "h: 0.07 + 0.03 * x";
   expect_second_order(refine("cases/surfaces/sphere-patches.yaml", h,

@@ -317,8 +317,8 @@ class CaseReader {
     return bc;
   }
 
-  // problem.boundary on a surface model: Dirichlet conditions on the curves that bound the
-  // surface, by name (surface_curves); a closed surface needs none.
+  // problem.boundary on a surface model: conditions on the curves that bound the surface, by
+  // name (surface_curves); a closed surface needs none.
   void read_surface_boundary(const YAML::Node& p, ProblemSpec& spec) {
     const std::map<std::string, bool> curves = surface_curves();
     std::string names;
@@ -342,9 +342,6 @@ class CaseReader {
               given[id] = key;
               bc.curve_names.push_back(id);
             }));
-        if (const ProblemSpec::Boundary& bc = spec.boundary.back(); bc.type != solver::BcType::Dirichlet)
-          yaml_.fail(b[i]["type"], key + ".type",
-                     std::string(solver::to_string(bc.type)) + " conditions on surface models are not supported yet; give dirichlet");
       }
     }
     for (const auto& [name, bounding] : curves)

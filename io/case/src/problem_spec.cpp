@@ -20,7 +20,7 @@ solver::SpaceFunction wrap3(const std::shared_ptr<Expression>& e) {
 
 // A surface model's problem: its data in space, its Dirichlet conditions on the cloud's
 // curves of the same names.
-void make_surface_problem(const ProblemSpec& spec, const core::PointCloud* cloud, solver::Problem& p) {
+void make_surface_problem(const ProblemSpec& spec, double c_size, const core::PointCloud* cloud, solver::Problem& p) {
   solver::SurfaceData& s = p.surface;
   s.diffusion = wrap3(spec.diffusion);
   s.velocity_x = wrap3(spec.velocity_x);
@@ -31,11 +31,36 @@ void make_surface_problem(const ProblemSpec& spec, const core::PointCloud* cloud
   s.exact = wrap3(spec.exact);
   if (!cloud) return;
   p.conditions.resize(cloud->curve_names.size());
+  const auto exact = spec.exact;
+  const solver::SpaceFunction k = s.diffusion ? s.diffusion : solver::SpaceFunction([](const core::Vec3&) { return 1.0; });
+  const double step = 1e-3 * c_size;
+  // k du/dn of the exact solution along the conormal, by fourth-order central differences of
+  // the expression in space (the conormal is tangent, so the derivative of any extension of
+  // u off the surface along it is the surface derivative).
+  auto flux = [exact, k, step](const core::Vec3& x, const core::Vec3& n) {
+    auto u = [&](double t) {
+      const core::Vec3 y = x + t * n;
+      return (*exact)(y.x(), y.y(), y.z());
+    };
+    return k(x) * (-u(2 * step) + 8 * u(step) - 8 * u(-step) + u(-2 * step)) / (12 * step);
+  };
   for (const auto& bc : spec.boundary) {
     solver::CurveCondition cond;
-    cond.type = solver::BcType::Dirichlet;
+    cond.type = bc.type;
     cond.where = bc.where;
-    cond.value_in_space = wrap3(bc.value ? bc.value : spec.exact);
+    if (bc.type == solver::BcType::Robin) cond.alpha_in_space = wrap3(bc.alpha);
+    if (bc.value) {
+      const solver::SpaceFunction v = wrap3(bc.value);
+      cond.value_in_space = [v](const core::Vec3& x, const core::Vec3&) { return v(x); };
+    } else if (bc.type == solver::BcType::Dirichlet) {
+      const solver::SpaceFunction u = wrap3(exact);
+      cond.value_in_space = [u](const core::Vec3& x, const core::Vec3&) { return u(x); };
+    } else if (bc.type == solver::BcType::Neumann) {
+      cond.value_in_space = flux;
+    } else {
+      const solver::SpaceFunction alpha = cond.alpha_in_space, u = wrap3(exact);
+      cond.value_in_space = [flux, alpha, u](const core::Vec3& x, const core::Vec3& n) { return flux(x, n) + alpha(x) * u(x); };
+    }
     for (const std::string& name : bc.curve_names)
       for (std::size_t ci = 0; ci < cloud->curve_names.size(); ++ci)
         if (cloud->curve_names[ci] == name) p.conditions[ci] = cond;
@@ -51,7 +76,7 @@ solver::Problem make_problem(const Case& c, const core::PointCloud* cloud) {
   p.diffusion_where = spec.diffusion_where;
   p.source_where = spec.source ? spec.source->where() : spec.where;
   if (c.surface()) {
-    make_surface_problem(spec, cloud, p);
+    make_surface_problem(spec, c.size(), cloud, p);
     return p;
   }
   p.diffusion = spec.diffusion ? wrap(spec.diffusion) : solver::ScalarFunction([](const core::Vec2&) { return 1.0; });

@@ -6,8 +6,8 @@
 // On a surface cloud (PointCloud::patch not empty) the operator is the surface one,
 // -div_S(k grad_S u) + a . grad_S u + c u = f, its data are functions of the position in
 // space (Problem::surface), the velocity is projected onto the tangent planes, boundary
-// conditions are Dirichlet on the curves that bound the surface, and a closed surface
-// without reaction is solved with the mean of u fixed (docs/surfaces.md).
+// conditions hold on the curves that bound the surface (n the outward conormal), and a
+// closed surface without reaction is solved with the mean of u fixed (docs/surfaces.md).
 #pragma once
 
 #include "mfp/core/error.hpp"
@@ -26,6 +26,9 @@ using core::Vec3;
 using ScalarFunction = std::function<double(const Vec2&)>;
 // A function of the position in space (data on surface models).
 using SpaceFunction = std::function<double(const Vec3&)>;
+// A boundary datum on a surface: of the position and the outward unit conormal (the unit
+// vector tangent to the surface, normal to the boundary curve, pointing out of the surface).
+using SpaceBoundaryFunction = std::function<double(const Vec3& x, const Vec3& conormal)>;
 // A boundary datum may depend on the outward normal (k du/dn of an exact solution).
 using BoundaryFunction = std::function<double(const Vec2& p, const Vec2& normal)>;
 
@@ -34,9 +37,10 @@ constexpr const char* to_string(BcType t) { return t == BcType::Dirichlet ? "dir
 
 struct CurveCondition {
   BcType type = BcType::Dirichlet;
-  BoundaryFunction value;        // g
-  ScalarFunction alpha;          // Robin coefficient (Robin only)
-  SpaceFunction value_in_space;  // g on a surface model (Dirichlet)
+  BoundaryFunction value;                // g
+  ScalarFunction alpha;                  // Robin coefficient (Robin only)
+  SpaceBoundaryFunction value_in_space;  // g on a surface model
+  SpaceFunction alpha_in_space;          // Robin coefficient on a surface model
   core::SourceRef where;
 };
 

@@ -41,6 +41,11 @@ class StencilBuilder {
   core::Vec2 local(int i, int j) const;
   // The components of a vector in space along node i's tangent basis (surface clouds).
   core::Vec2 tangent_components(int i, const core::Vec3& v) const;
+  // Surface clouds: the outward unit conormal of a node on the surface's boundary in its
+  // tangent basis (normal to the boundary there, pointing away from the surface's nodes;
+  // zero elsewhere), and a vector of node i's tangent basis in space.
+  core::Vec2 conormal(int i) const;
+  core::Vec3 in_space(int i, const core::Vec2& v) const;
   // Whether node i lies on a boundary of the surface (a curve that is not a shared model edge
   // or seam); on a flat domain, whether it is a boundary node.
   bool on_boundary(int i) const;
