@@ -55,12 +55,17 @@ RunOutcome adapt_run(const io::Case& c, const solver::Problem& problem, adapt::A
                      const AdaptFlags& flags, const std::string& label, bool level_lines) {
   RunOutcome out;
   core::Stopwatch clock;
-  const bool exact = static_cast<bool>(problem.exact);
+  const bool exact = c.surface() ? static_cast<bool>(problem.surface.exact) : static_cast<bool>(problem.exact);
   const std::string mode = options.mode == adapt::Mode::Uniform ? "uniform" : "adaptive";
   io::RunFolder folder(dir, c.file, c.name, mode);
   adapt::AdaptInputs in;
-  in.domain = &c.flat().domain;
-  in.initial = c.flat().metric.field;
+  if (const io::SurfaceGeometry* sg = c.surface()) {
+    in.model = &sg->model;
+    in.initial3 = sg->metric;
+  } else {
+    in.domain = &c.flat().domain;
+    in.initial = c.flat().metric.field;
+  }
   in.generator = c.generator;
   in.solver = c.solver;
   in.adapt = options;
@@ -79,7 +84,10 @@ RunOutcome adapt_run(const io::Case& c, const solver::Problem& problem, adapt::A
         return out;
       }
       in.first_level = last.level + 1;
-      if (options.mode == adapt::Mode::Adaptive) in.first_field = folder.next_background(last);
+      if (options.mode == adapt::Mode::Adaptive) {
+        if (in.model) in.first_field3 = folder.next_background3(last);
+        else in.first_field = folder.next_background(last);
+      }
       std::printf("%s: resuming after level %d (%s)\n", label.c_str(), last.level, dir.string().c_str());
     }
   }
@@ -157,7 +165,6 @@ void print_table(const std::string& label, const RunOutcome& run) {
 
 int run_adapt(const std::string& path, const std::string& out_dir, const AdaptFlags& flags) {
   const io::Case c = io::read_case(path);
-  if (c.surface()) throw InputError(c.ref("adapt"), "mfp adapt works on flat domains; surface models take mfp generate");
   if (!c.problem) throw InputError(c.ref("problem"), "mfp adapt needs a problem section (see docs/case-files.md)");
   check_processes(c);
   const fs::path dir = out_dir.empty() ? c.output_dir : out_dir;

@@ -22,7 +22,7 @@ void fit_at_every_node(const core::PointCloud& cloud, const solver::StencilBuild
     for (int attempt = 0; attempt < 3; ++attempt, size = size * 3 / 2) {
       const std::vector<int> st = builder.build(i, size);
       std::vector<core::Vec2> pts;
-      for (int j : st) pts.push_back(cloud.uv[j]);
+      for (int j : st) pts.push_back(builder.local(i, j));
       if (fit(i, st, pts)) break;
     }
   }
@@ -34,7 +34,7 @@ std::vector<Eigen::Matrix2d> recover_hessians(const core::PointCloud& cloud, con
                                               const std::vector<double>& u, int stencil_size) {
   std::vector<Eigen::Matrix2d> out(cloud.size(), Eigen::Matrix2d::Zero());
   fit_at_every_node(cloud, builder, stencil_size, [&](int i, const std::vector<int>& st, const std::vector<core::Vec2>& pts) {
-    const solver::ShapeWeights w = solver::wls_weights(pts, cloud.metric[i], 10, 0.5);
+    const solver::ShapeWeights w = solver::wls_weights(pts, builder.metric(i), 10, 0.5);
     if (!w.full_rank) return false;
     double hxx = 0, hxy = 0, hyy = 0;
     for (std::size_t j = 0; j < st.size(); ++j) {
@@ -65,7 +65,7 @@ std::vector<std::vector<std::pair<int, double>>> directional_errors(const core::
     }
     const std::vector<int> st = builder.build(i, stencil_size);
     for (std::size_t k = 1; k < st.size(); ++k) {
-      const core::Vec2 d = cloud.uv[st[k]] - cloud.uv[i];
+      const core::Vec2 d = builder.local(i, st[k]) - builder.local(i, i);
       out[i].emplace_back(st[k], 0.5 * h.length_squared(d));
     }
   }
@@ -76,7 +76,7 @@ std::vector<CubicForm> recover_cubic_forms(const core::PointCloud& cloud, const 
                                            const std::vector<double>& u, int stencil_size) {
   std::vector<CubicForm> out(cloud.size());
   fit_at_every_node(cloud, builder, stencil_size, [&](int i, const std::vector<int>& st, const std::vector<core::Vec2>& pts) {
-    const solver::WlsFit fit = solver::wls_fit(pts, cloud.metric[i], 15, 0.5);
+    const solver::WlsFit fit = solver::wls_fit(pts, builder.metric(i), 15, 0.5);
     if (!fit.full_rank) return false;
     out[i].L = fit.L;
     for (int k = 0; k < 9; ++k) {
@@ -111,7 +111,7 @@ std::vector<std::vector<std::pair<int, double>>> cubic_directional_errors(const 
   for (int i = 0; i < n; ++i) {
     const std::vector<int> st = builder.build(i, stencil_size);
     for (std::size_t k = 1; k < st.size(); ++k) {
-      const core::Vec2 d = cloud.uv[st[k]] - cloud.uv[i];
+      const core::Vec2 d = builder.local(i, st[k]) - builder.local(i, i);
       const double len3 = std::pow(d.norm(), 3.0);
       const double t = anisotropic ? std::abs(forms[i](d)) : t_max[i] * len3;
       out[i].emplace_back(st[k], std::pow(std::max(t, floor * len3), 2.0 / 3.0));

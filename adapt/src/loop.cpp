@@ -23,6 +23,16 @@ class ScaledField final : public core::MetricField {
   double s_;
 };
 
+class ScaledField3 final : public core::MetricField3 {
+ public:
+  ScaledField3(std::shared_ptr<const core::MetricField3> base, double s) : base_(std::move(base)), s_(s) {}
+  core::Matrix3 at(const core::Vec3& x) const override { return s_ * base_->at(x); }
+
+ private:
+  std::shared_ptr<const core::MetricField3> base_;
+  double s_;
+};
+
 }  // namespace
 
 std::string AdaptResult::brief_report() const {
@@ -50,12 +60,22 @@ namespace {
 // The stopping reason of a level that cannot go on, from a failed step.
 std::string failure(int level, const std::string& what) { return "level " + std::to_string(level) + " failed: " + what; }
 
-// Step 1: the level's cloud from its metric field.
-void generate_level(LevelResult& r, const generator::Domain& domain, const core::MetricField& field, const AdaptInputs& in) {
+// Step 1: the level's cloud from its metric field (a surface model's from its 3D field).
+void generate_level(LevelResult& r, const core::MetricField* field, const std::shared_ptr<const core::MetricField3>& field3,
+                    const AdaptInputs& in) {
   core::Stopwatch clock;
   generator::GeneratorOptions gopt = in.generator;
   gopt.max_points = std::max(gopt.max_points, in.adapt.max_points);
-  generator::GeneratedCloud g = generator::generate(domain, field, gopt);
+  generator::GeneratedCloud g;
+  if (in.model) {
+    generator::GeneratedModel m = generator::generate_model(*in.model, field3, gopt);
+    for (const auto& e : m.edges3d) g.boundary.push_back({e[0], e[1], m.cloud.uv[e[0]], m.cloud.uv[e[1]]});
+    g.cloud = std::move(m.cloud);
+    g.quality = std::move(m.quality);
+    g.summary = std::move(m.summary);
+  } else {
+    g = generator::generate(*in.domain, *field, gopt);
+  }
   r.t_generate = clock.seconds();
   r.cloud = std::move(g.cloud);
   r.quality = std::move(g.quality);
@@ -91,10 +111,11 @@ std::string solve_and_estimate_level(LevelResult& r, const AdaptInputs& in, cons
 
 // Step 3: the true errors and the effectivity, where the exact solution is known.
 void measure_errors(LevelResult& r, const AdaptInputs& in) {
-  if (!in.problem.exact) return;
+  const bool on_surface = in.model != nullptr;
+  if (on_surface ? !in.problem.surface.exact : !in.problem.exact) return;
   const std::size_t n = r.cloud.size();
   r.exact.resize(n);
-  for (std::size_t i = 0; i < n; ++i) r.exact[i] = in.problem.exact(r.cloud.uv[i]);
+  for (std::size_t i = 0; i < n; ++i) r.exact[i] = on_surface ? in.problem.surface.exact(r.cloud.xyz[i]) : in.problem.exact(r.cloud.uv[i]);
   const solver::ErrorNorms e = solver::error_norms(r.uh, r.exact);
   r.err_max = e.max_abs;
   r.err_rms = e.rms_abs;
@@ -124,8 +145,12 @@ AdaptResult run_adaptive(const AdaptInputs& in, const std::function<void(const L
   const std::string invalid = in.adapt.validate();
   MFP_CHECK(invalid.empty(), "AdaptOptions: " + invalid);
   const AdaptOptions& o = in.adapt;
-  const generator::Domain& domain = *in.domain;
-  const double size = domain.size();
+  const bool on_surface = in.model != nullptr;
+  MFP_CHECK(on_surface ? in.initial3 != nullptr : in.domain != nullptr && in.initial != nullptr, "AdaptInputs: no geometry or metric");
+  const double size = on_surface ? generator::model_size(*in.model) : in.domain->size();
+  // The area the next metrics' count spreads over: the domain's; on a surface the sum of the
+  // nodes' areas (next_metrics with 0).
+  const double area = on_surface ? 0.0 : in.domain->area();
   const double h_min = o.h_min > 0.0 ? o.h_min : 1e-9 * size;
   const double h_max = o.h_max > 0.0 ? o.h_max : 0.1 * size;
   AdaptResult result;
@@ -136,7 +161,7 @@ AdaptResult run_adaptive(const AdaptInputs& in, const std::function<void(const L
   higher.basis = o.estimate_operator_basis();
   higher.stencil_size = std::max(higher.stencil_size, o.estimate_operator_stencil());
   higher.weight_width = 0.3;
-  const bool exact_known = static_cast<bool>(in.problem.exact);
+  const bool exact_known = on_surface ? static_cast<bool>(in.problem.surface.exact) : static_cast<bool>(in.problem.exact);
   auto phase = [&](int level, const char* name) {
     if (in.on_phase) in.on_phase(level, name);
   };
@@ -144,7 +169,12 @@ AdaptResult run_adaptive(const AdaptInputs& in, const std::function<void(const L
     if (o.mode == Mode::Uniform) return level == 0 ? in.initial : std::make_shared<ScaledField>(in.initial, std::pow(4.0, level));
     return in.first_field && level == in.first_level ? in.first_field : in.initial;
   };
-  std::shared_ptr<const core::MetricField> field = field_of(in.first_level);
+  auto field3_of = [&](int level) -> std::shared_ptr<const core::MetricField3> {
+    if (o.mode == Mode::Uniform) return level == 0 ? in.initial3 : std::make_shared<ScaledField3>(in.initial3, std::pow(4.0, level));
+    return in.first_field3 && level == in.first_level ? in.first_field3 : in.initial3;
+  };
+  std::shared_ptr<const core::MetricField> field = on_surface ? nullptr : field_of(in.first_level);
+  std::shared_ptr<const core::MetricField3> field3 = on_surface ? field3_of(in.first_level) : nullptr;
   core::Stopwatch run_clock;
   double last_seconds = 0.0;
 
@@ -165,7 +195,7 @@ AdaptResult run_adaptive(const AdaptInputs& in, const std::function<void(const L
 
     // 1. Generate.
     phase(level, "generate");
-    generate_level(r, domain, *field, in);
+    generate_level(r, field.get(), field3, in);
     if (r.cloud.size() > o.max_points && level > 0) {
       result.stop_reason = "point budget (level " + std::to_string(level) + " would have " + std::to_string(r.cloud.size()) +
                            " points, max_points " + std::to_string(o.max_points) + ")";
@@ -188,8 +218,7 @@ AdaptResult run_adaptive(const AdaptInputs& in, const std::function<void(const L
     if (stop.empty() && o.mode == Mode::Adaptive) {
       phase(level, "estimate");
       const std::vector<double>& values = o.estimator == Estimator::Exact && exact_known ? r.exact : r.uh_corrected;
-      NextMetrics next =
-          next_metrics(r.cloud, values, r.defect, o, domain.area(), h_min, h_max, [&](const char* name) { phase(level, name); });
+      NextMetrics next = next_metrics(r.cloud, values, r.defect, o, area, h_min, h_max, [&](const char* name) { phase(level, name); });
       r.t_estimate += clock.seconds() - next.seconds_fit;
       r.t_fit = next.seconds_fit;
       r.fit = next.fit;
@@ -199,6 +228,7 @@ AdaptResult run_adaptive(const AdaptInputs& in, const std::function<void(const L
         break;
       }
       r.next = std::move(next.metrics);
+      r.next3 = std::move(next.metrics3);
       r.anisotropic_nodes = next.anisotropic_nodes;
       r.max_stretch = next.max_stretch;
     } else {
@@ -215,8 +245,12 @@ AdaptResult run_adaptive(const AdaptInputs& in, const std::function<void(const L
       result.stop_reason = stop;
       break;
     }
-    field = o.mode == Mode::Uniform ? field_of(level + 1)
-                                    : std::make_shared<core::SmoothBackgroundMesh>(r.cloud.uv, std::vector<core::Metric2>(r.next));
+    if (on_surface)
+      field3 = o.mode == Mode::Uniform ? field3_of(level + 1)
+                                       : std::make_shared<core::SmoothBackgroundMesh3>(r.cloud.xyz, std::vector<core::Matrix3>(r.next3));
+    else
+      field = o.mode == Mode::Uniform ? field_of(level + 1)
+                                      : std::make_shared<core::SmoothBackgroundMesh>(r.cloud.uv, std::vector<core::Metric2>(r.next));
   }
   if (result.stop_reason.empty()) result.stop_reason = "maximum levels";
   return result;

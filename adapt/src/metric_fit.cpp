@@ -58,8 +58,13 @@ std::string FitSummary::brief_report() const {
 
 std::vector<core::Metric2> fit_metrics(const std::vector<core::Vec2>& x, const std::vector<std::vector<std::pair<int, double>>>& edges,
                                        const FitOptions& options, FitSummary& summary) {
+  return fit_metrics(static_cast<int>(x.size()), EdgeFrames{[&x](int i, int j) { return core::Vec2(x[j] - x[i]); }, {}}, edges, options,
+                     summary);
+}
+
+std::vector<core::Metric2> fit_metrics(int n, const EdgeFrames& frames, const std::vector<std::vector<std::pair<int, double>>>& edges,
+                                       const FitOptions& options, FitSummary& summary) {
   core::Stopwatch clock;
-  const int n = static_cast<int>(x.size());
   const int dim = options.anisotropic ? 3 : 1;
   // Start from the isotropic metric that fits the targets on average.
   std::vector<double> params(static_cast<std::size_t>(n) * dim, 0.0);
@@ -67,7 +72,7 @@ std::vector<core::Metric2> fit_metrics(const std::vector<core::Vec2>& x, const s
     double sum = 0.0;
     int count = 0;
     for (const auto& [j, t] : edges[i]) {
-      sum += std::log(t / (x[j] - x[i]).squaredNorm());
+      sum += std::log(t / frames.edge(i, j).squaredNorm());
       ++count;
     }
     const double s0 = count > 0 ? sum / count : 0.0;
@@ -92,7 +97,7 @@ std::vector<core::Metric2> fit_metrics(const std::vector<core::Vec2>& x, const s
       double* si = &params[static_cast<std::size_t>(i) * dim];
       ceres::Problem problem;
       for (const auto& [j, t] : edges[i]) {
-        const core::Vec2 d = x[j] - x[i];
+        const core::Vec2 d = frames.edge(i, j);
         ceres::LossFunction* loss = new ceres::HuberLoss(options.huber);
         if (dim == 3)
           problem.AddResidualBlock(new ceres::AutoDiffCostFunction<EdgeResidual, 1, 3>(new EdgeResidual{d.x(), d.y(), std::log(t)}), loss,
@@ -103,7 +108,16 @@ std::vector<core::Metric2> fit_metrics(const std::vector<core::Vec2>& x, const s
               si);
         if (sweep > 0) {
           const double* sj = &previous[static_cast<std::size_t>(j) * dim];
-          if (dim == 3)
+          if (dim == 3 && frames.to_frame_of) {
+            // The neighbour's log-metric in this node's frame: R S R^T.
+            const Eigen::Matrix2d R = frames.to_frame_of(i, j);
+            Eigen::Matrix2d S;
+            S << sj[0], sj[1], sj[1], sj[2];
+            const Eigen::Matrix2d Si = R * S * R.transpose();
+            problem.AddResidualBlock(new ceres::AutoDiffCostFunction<FixedCoupling<3>, 3, 3>(
+                                         new FixedCoupling<3>{w, {Si(0, 0), 0.5 * (Si(0, 1) + Si(1, 0)), Si(1, 1)}}),
+                                     nullptr, si);
+          } else if (dim == 3)
             problem.AddResidualBlock(
                 new ceres::AutoDiffCostFunction<FixedCoupling<3>, 3, 3>(new FixedCoupling<3>{w, {sj[0], sj[1], sj[2]}}), nullptr, si);
           else

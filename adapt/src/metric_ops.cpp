@@ -49,15 +49,19 @@ Metric2 intersect(const Metric2& a, const Metric2& b) {
 
 int gradate(const std::vector<Vec2>& x, std::vector<Metric2>& m, const std::vector<std::pair<int, int>>& edges, double beta,
             int max_passes) {
+  return gradate(EdgeFrames{[&x](int i, int j) { return Vec2(x[j] - x[i]); }, {}}, m, edges, beta, max_passes);
+}
+
+int gradate(const EdgeFrames& frames, std::vector<Metric2>& m, const std::vector<std::pair<int, int>>& edges, double beta, int max_passes) {
   int pass = 0;
   for (; pass < max_passes; ++pass) {
     bool changed = false;
     for (const auto& [i, j] : edges) {
       for (int dir = 0; dir < 2; ++dir) {
         const int a = dir == 0 ? i : j, b = dir == 0 ? j : i;
-        const double l = m[a].distance(x[a], x[b]);
+        const double l = m[a].length(frames.edge(a, b));
         const double eta = 1.0 / (1.0 + (beta - 1.0) * l);
-        const Metric2 bound = m[a].scaled(eta * eta);
+        const Metric2 bound = frames.in_frame_of(b, a, m[a].scaled(eta * eta));
         const Metric2 next = intersect(m[b], bound);
         const double change = std::abs(next.a() - m[b].a()) + std::abs(next.b() - m[b].b()) + std::abs(next.c() - m[b].c());
         if (change > 1e-6 * (std::abs(m[b].a()) + std::abs(m[b].c()))) {

@@ -15,12 +15,17 @@ namespace mfp::adapt {
 
 std::vector<double> defect_densities(const core::PointCloud& cloud, const std::vector<double>& defect,
                                      const std::vector<std::vector<int>>& neighbours) {
-  const std::size_t n = cloud.size();
+  return defect_densities(cloud.metric, defect, neighbours);
+}
+
+std::vector<double> defect_densities(const std::vector<core::Metric2>& metrics, const std::vector<double>& defect,
+                                     const std::vector<std::vector<int>>& neighbours) {
+  const std::size_t n = metrics.size();
   // eta_i = |d_i| h_i^2: the local error the row's truncation error contributes.
   std::vector<double> eta(n, std::numeric_limits<double>::quiet_NaN());
   std::vector<double> finite;
   for (std::size_t i = 0; i < n; ++i)
-    if (std::isfinite(defect[i])) finite.push_back(eta[i] = std::abs(defect[i]) / std::sqrt(cloud.metric[i].det()));
+    if (std::isfinite(defect[i])) finite.push_back(eta[i] = std::abs(defect[i]) / std::sqrt(metrics[i].det()));
   double median = 1.0, largest = 0.0;
   for (double e : finite) largest = std::max(largest, e);
   if (!finite.empty()) {
@@ -44,7 +49,7 @@ std::vector<double> defect_densities(const core::PointCloud& cloud, const std::v
     const double e = std::max(count > 0 ? std::sqrt(sum / count) : median, floor);
     // eta ~ K h^3 (a truncation error of first order in h on irregular stencils):
     // equidistributing eta asks h_new ~ h eta^(-1/3), density h_new^-2.
-    out[i] = std::sqrt(cloud.metric[i].det()) * std::pow(e, 2.0 / 3.0);
+    out[i] = std::sqrt(metrics[i].det()) * std::pow(e, 2.0 / 3.0);
   }
   return out;
 }
@@ -68,6 +73,13 @@ NextMetrics next_metrics(const core::PointCloud& cloud, const std::vector<double
   core::Stopwatch clock;
   const std::size_t n = cloud.size();
   const solver::StencilBuilder stencils(cloud);
+  // Each node's metric and edges in its frame: the parameters of a flat domain, the tangent
+  // plane of a surface (solver::StencilBuilder).
+  const bool surface = stencils.on_surface();
+  std::vector<core::Metric2> now(n);
+  for (std::size_t i = 0; i < n; ++i) now[i] = stencils.metric(static_cast<int>(i));
+  EdgeFrames frames{[&](int i, int j) { return Vec2(stencils.local(i, j) - stencils.local(i, i)); }, {}};
+  if (surface) frames.to_frame_of = [&](int i, int j) { return stencils.to_frame_of(i, j); };
   const bool by_defect = o.size == Size::Defect;
   MFP_CHECK(!by_defect || defect.size() == n,
             "next_metrics: the defect has " + std::to_string(defect.size()) + " values for " + std::to_string(n) + " nodes");
@@ -106,7 +118,7 @@ NextMetrics next_metrics(const core::PointCloud& cloud, const std::vector<double
       for (auto& [j, t] : e) t = std::max(t / tau, 1e-12);
     FitOptions fo = o.fit;
     fo.anisotropic = o.anisotropic;
-    fitted = fit_metrics(cloud.uv, targets, fo, out.fit);
+    fitted = surface ? fit_metrics(static_cast<int>(n), frames, targets, fo, out.fit) : fit_metrics(cloud.uv, targets, fo, out.fit);
     if (!out.fit.usable) {
       out.seconds_fit = clock.seconds();
       return out;
@@ -122,11 +134,12 @@ NextMetrics next_metrics(const core::PointCloud& cloud, const std::vector<double
   // error contributions) or from the model (Lp-optimal scaling of the fitted metrics).
   std::vector<double> area(n);
   double area_sum = 0.0;
-  for (std::size_t i = 0; i < n; ++i) area_sum += area[i] = 1.0 / std::sqrt(cloud.metric[i].det());
-  for (double& a : area) a *= domain_area / area_sum;
+  for (std::size_t i = 0; i < n; ++i) area_sum += area[i] = 1.0 / std::sqrt(now[i].det());
+  if (domain_area > 0.0)
+    for (double& a : area) a *= domain_area / area_sum;
   const double target = o.growth * static_cast<double>(n);
   if (by_defect) {
-    const std::vector<double> density = defect_densities(cloud, defect, neighbours);
+    const std::vector<double> density = defect_densities(now, defect, neighbours);
     for (std::size_t i = 0; i < n; ++i) fitted[i] = shape_of(fitted[i], o.max_anisotropy).scaled(density[i]);
     out.metrics = lp_normalize(fitted, area, target, std::numeric_limits<double>::infinity(), 2);
   } else {
@@ -148,10 +161,11 @@ NextMetrics next_metrics(const core::PointCloud& cloud, const std::vector<double
   for (int pass = 0; pass < 8; ++pass) {
     for (std::size_t i = 0; i < n; ++i) {
       out.metrics[i] = clip(normalised[i].scaled(factor), h_min, h_max, o.max_anisotropy);
-      const double now = std::sqrt(cloud.metric[i].det()), next = std::sqrt(out.metrics[i].det());
-      if (next > density_cap * now) out.metrics[i] = out.metrics[i].scaled(density_cap * now / next);
+      const double density = std::sqrt(now[i].det()), next = std::sqrt(out.metrics[i].det());
+      if (next > density_cap * density) out.metrics[i] = out.metrics[i].scaled(density_cap * density / next);
     }
-    gradate(cloud.uv, out.metrics, pairs, o.gradation);
+    if (surface) gradate(frames, out.metrics, pairs, o.gradation);
+    else gradate(cloud.uv, out.metrics, pairs, o.gradation);
     double count = 0.0;
     for (std::size_t i = 0; i < n; ++i) count += std::sqrt(out.metrics[i].det()) * area[i];
     if (!std::isfinite(count) || !(count > 0.0)) {
@@ -164,6 +178,8 @@ NextMetrics next_metrics(const core::PointCloud& cloud, const std::vector<double
     if (std::abs(std::log(count / target)) < std::log(1.1)) break;
     factor *= target / count;
   }
+  if (surface)
+    for (std::size_t i = 0; i < n; ++i) out.metrics3.push_back(stencils.lifted(static_cast<int>(i), out.metrics[i]));
   for (const auto& m : out.metrics) {
     const core::Principal p = m.principal();
     if (p.h1 >= 10.0 * p.h2) ++out.anisotropic_nodes;

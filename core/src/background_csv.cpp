@@ -2,6 +2,8 @@
 // metric.background; docs/outputs.md, background.csv).
 #include "mfp/core/background_csv.hpp"
 
+#include "mfp/core/metric_field.hpp"
+
 #include "mfp/core/error.hpp"
 
 #include <cmath>
@@ -90,6 +92,19 @@ void read_background_points(const std::string& path, const std::string& key, std
     if (!why.empty()) throw InputError({path, line, 0, key}, why);
     points.emplace_back(v[0], v[1]);
     metrics.emplace_back(v[2], v[3], v[4]);
+  });
+}
+
+void read_background3_points(const std::string& path, const std::string& key, std::vector<Vec3>& points, std::vector<Matrix3>& metrics) {
+  points.clear();
+  metrics.clear();
+  read_csv_columns(path, key, {"x", "y", "z", "m11", "m12", "m13", "m22", "m23", "m33"}, [&](const std::vector<double>& v, int line) {
+    Matrix3 m;
+    m << v[3], v[4], v[5], v[4], v[6], v[7], v[5], v[7], v[8];
+    const std::string why = why_not_spd3(m);
+    if (!why.empty()) throw InputError({path, line, 0, key}, why);
+    points.emplace_back(v[0], v[1], v[2]);
+    metrics.push_back(m);
   });
 }
 

@@ -92,6 +92,41 @@ std::size_t BackgroundMesh3::nearest(const Vec3& x) const {
 
 Matrix3 BackgroundMesh3::at(const Vec3& x) const { return metrics_[nearest(x)]; }
 
+void BackgroundMesh3::nearest_k(const Vec3& x, std::size_t k, std::vector<std::size_t>& index, std::vector<double>& dist2) const {
+  k = std::min(k, points_.size());
+  index.resize(k);
+  dist2.resize(k);
+  const double query[3] = {x.x(), x.y(), x.z()};
+  const std::size_t found = tree_->index.knnSearch(query, k, index.data(), dist2.data());
+  index.resize(found);
+  dist2.resize(found);
+}
+
+SmoothBackgroundMesh3::SmoothBackgroundMesh3(std::vector<Vec3> points, std::vector<Matrix3> metrics, std::size_t k)
+    : mesh_(std::move(points), std::move(metrics)), k_(k) {
+  logs_.reserve(mesh_.metrics().size());
+  for (const Matrix3& m : mesh_.metrics()) {
+    const Eigen::SelfAdjointEigenSolver<Matrix3> es(0.5 * (m + m.transpose()));
+    logs_.push_back(es.eigenvectors() * es.eigenvalues().array().max(1e-300).log().matrix().asDiagonal() * es.eigenvectors().transpose());
+  }
+}
+
+Matrix3 SmoothBackgroundMesh3::at(const Vec3& x) const {
+  thread_local std::vector<std::size_t> index;
+  thread_local std::vector<double> dist2;
+  mesh_.nearest_k(x, k_, index, dist2);
+  const double d1 = dist2.empty() ? 0.0 : dist2[0];
+  Matrix3 sum = Matrix3::Zero();
+  double wsum = 0.0;
+  for (std::size_t j = 0; j < index.size(); ++j) {
+    const double w = 1.0 / (dist2[j] + 0.0625 * d1 + 1e-300);
+    sum += w * logs_[index[j]];
+    wsum += w;
+  }
+  const Eigen::SelfAdjointEigenSolver<Matrix3> es(sum / wsum);
+  return es.eigenvectors() * es.eigenvalues().array().exp().matrix().asDiagonal() * es.eigenvectors().transpose();
+}
+
 std::string why_not_spd3(const Matrix3& m) {
   if (!m.allFinite()) return "the 3D metric has a non-finite component";
   if ((m - m.transpose()).cwiseAbs().maxCoeff() > 1e-12 * m.cwiseAbs().maxCoeff()) return "the 3D metric is not symmetric";

@@ -112,6 +112,11 @@ NodeData sample_on_surface(const core::PointCloud& cloud, const Problem& problem
   for (auto* v : {&d.k, &d.ax, &d.ay, &d.c, &d.f, &d.g, &d.alpha}) v->assign(n, 0.0);
   d.bc.assign(n, NodeBc::Interior);
   auto value = [](const SpaceFunction& f, const Vec3& x, double otherwise) { return f ? f(x) : otherwise; };
+  // The condition of each curve of this cloud, by name.
+  std::vector<const CurveCondition*> condition(cloud.curve_names.size(), nullptr);
+  for (std::size_t k = 0; k < problem.condition_names.size() && k < problem.conditions.size(); ++k)
+    for (std::size_t c = 0; c < cloud.curve_names.size(); ++c)
+      if (cloud.curve_names[c] == problem.condition_names[k] && problem.conditions[k]) condition[c] = &*problem.conditions[k];
   bool any_fixing = false;
   for (std::size_t i = 0; i < n; ++i) {
     const Vec3& x = cloud.xyz[i];
@@ -125,8 +130,7 @@ NodeData sample_on_surface(const core::PointCloud& cloud, const Problem& problem
       const CurveCondition* chosen = nullptr;
       for (int curve : {cloud.curve[i], cloud.curve_prev[i]}) {
         if (curve < 0 || cloud.curve_inside[static_cast<std::size_t>(curve)]) continue;
-        const CurveCondition* cond =
-            curve < static_cast<int>(problem.conditions.size()) && problem.conditions[curve] ? &*problem.conditions[curve] : nullptr;
+        const CurveCondition* cond = condition[static_cast<std::size_t>(curve)];
         if (cond == nullptr)
           throw InputError(problem.where.child("boundary"), "boundary curve '" + cloud.curve_names[curve] + "' has no condition");
         MFP_CHECK(static_cast<bool>(cond->value_in_space), "a condition on a surface model needs its value in space");

@@ -27,10 +27,12 @@ struct SpaceAdaptor {
 };
 using SpaceTree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, SpaceAdaptor>, SpaceAdaptor, 3, std::size_t>;
 
-// A stencil node's surface normal is within about 25 degrees of the centre's: a smooth
-// surface resolved by the cloud turns less than that over a stencil, and a sharp model edge
-// (a fold) of more is not crossed, so that no stencil projects the other face's nodes
-// (which the tangent plane would foreshorten) and the nodes along a fold see one face.
+// A stencil node of another patch has its surface normal within about 25 degrees of the
+// centre's: across a model edge a smooth surface turns less than that over a stencil, and a
+// sharp edge (a fold) of more is not crossed, so that no stencil projects the other face's
+// nodes (which the tangent plane would foreshorten) and the nodes along a fold see one face.
+// Within a patch (smooth) any node within 60 degrees of the plane counts, however coarse the
+// cloud is against the curvature.
 constexpr double kLikeNormal = 0.9;
 
 // A stencil candidate: its metric distance from the centre, its node and its quadrant.
@@ -205,6 +207,23 @@ StencilBuilder::StencilBuilder(const core::PointCloud& cloud)
 
 Vec2 StencilBuilder::conormal(int i) const { return impl_->surface ? impl_->conormal[i] : Vec2::Zero(); }
 
+Eigen::Matrix2d StencilBuilder::to_frame_of(int i, int j) const {
+  if (!impl_->surface) return Eigen::Matrix2d::Identity();
+  const TangentPlane &a = impl_->planes[i], &b = impl_->planes[j];
+  Eigen::Matrix2d r;
+  r << a.t1.dot(b.t1), a.t1.dot(b.t2), a.t2.dot(b.t1), a.t2.dot(b.t2);
+  return r;
+}
+
+Eigen::Matrix3d StencilBuilder::lifted(int i, const core::Metric2& m) const {
+  MFP_CHECK(impl_->surface, "lifted on a flat cloud");
+  const TangentPlane& t = impl_->planes[i];
+  Eigen::Matrix<double, 3, 2> T;
+  T << t.t1, t.t2;
+  const Eigen::Matrix3d a = T * m.matrix() * T.transpose() + t.n * t.n.transpose() * std::sqrt(m.det());
+  return 0.5 * (a + a.transpose());  // exactly symmetric, as background.csv stores it
+}
+
 Vec3 StencilBuilder::in_space(int i, const Vec2& v) const {
   MFP_CHECK(impl_->surface, "in_space on a flat cloud");
   return v.x() * impl_->planes[i].t1 + v.y() * impl_->planes[i].t2;
@@ -323,8 +342,9 @@ std::vector<int> StencilBuilder::build_on_surface(int i, int n, const core::Metr
         if (j == i) continue;
         const Vec3 d = cloud_.xyz[j] - x0;
         const double dn = plane.n.dot(d);
-        // Not from across a thin part or a fold: within 60 degrees of the plane, a like normal.
-        if (std::abs(dn) > 0.5 * d.norm() || std::abs(plane.n.dot(cloud_.surface_normal[j])) < kLikeNormal) continue;
+        // Not from across a thin part: within 60 degrees of the plane; not across a fold.
+        if (std::abs(dn) > 0.5 * d.norm()) continue;
+        if (cloud_.patch[j] != cloud_.patch[i] && std::abs(plane.n.dot(cloud_.surface_normal[j])) < kLikeNormal) continue;
         const Vec2 q(plane.t1.dot(d), plane.t2.dot(d));
         const double dm = (L * q).norm();
         if (dm > radius) continue;

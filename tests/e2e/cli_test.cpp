@@ -448,9 +448,6 @@ INSTANTIATE_TEST_SUITE_P(
                                  "metric: {h: 0.2}\nproblem:\n  boundary:\n    - {curves: [rim], type: dirichlet, value: 0}\n"
                                  "solver: {source: mean}\n"),
                     "source: mean", "solver.source", "source: mean is for flat domains"),
-        surface_bad("adapt-on-surface",
-                    surface_case(kPlane, "    - {id: p, surface: s, sides: {}}\n", "metric: {h: 0.1}\nadapt: {levels: 2}\n"),
-                    "adapt:", "adapt", "the adaptive loop runs on flat domains"),
         surface_bad("spacing-on-surface",
                     surface_case(kPlane, "    - {id: p, surface: s, sides: {}}\n", "metric: {spacing: {h1: 0.1, h2: 0.1}}\n"), "spacing",
                     "metric.spacing", "flat domains"),
@@ -769,6 +766,39 @@ TEST(CliAdapt, SmallAdaptiveRunWritesLevelsAndAFallingConvergenceTable) {
   EXPECT_EQ(missing.code, 2);
   EXPECT_EQ(std::count(missing.err.begin(), missing.err.end(), '\n'), 1) << missing.err;
   EXPECT_NE(missing.err.find("convergence.csv"), std::string::npos) << missing.err;
+}
+
+// The adaptive loop on a surface model (docs/surfaces.md): a peak on the sphere of two
+// patches, its metrics fitted in the tangent planes and written in space (background.csv of
+// 3D tensors), the levels regenerated on the model; a cut run resumes to the same clouds.
+TEST(CliAdapt, OnASurfaceModelTheErrorFallsAndTheRunResumes) {
+  const auto dir = test::temp_dir("cli-adapt-surface");
+  std::string text = slurp(test::source_path("cases/surfaces/sphere-peak.yaml"));
+  const auto at = text.find("  levels: 7");
+  ASSERT_NE(at, std::string::npos);
+  text.replace(at, 11, "  levels: 5");
+  const std::string path = test::write_file(dir / "peak.yaml", text);
+  const CliRun full = run_mfp("adapt " + path + " -o " + (dir / "full").string() + " --baseline", dir);
+  ASSERT_EQ(full.code, 0) << full.err;
+  std::string header;
+  const auto rows = csv_rows(dir / "full" / "convergence.csv", &header);
+  ASSERT_EQ(rows.size(), 5u);
+  const double first = std::stod(rows.front()[2]), last = std::stod(rows.back()[2]);
+  EXPECT_LT(last, first / 200.0) << full.out;
+  EXPECT_LT(std::stoul(rows.back()[1]), 12000u);
+  // Below the uniform run at more points (the uniform level 3 has about 20000).
+  const auto uniform = csv_rows(dir / "full" / "uniform" / "convergence.csv");
+  ASSERT_GE(uniform.size(), 4u);
+  EXPECT_LT(last, std::stod(uniform[3][2]) / 2.0);
+  EXPECT_EQ(slurp(dir / "full" / "level-02" / "background.csv").rfind("x,y,z,m11,m12,m13,m22,m23,m33\n", 0), 0u);
+  ASSERT_EQ(run_mfp("adapt " + path + " -o " + (dir / "cut").string(), dir).code, 0);
+  std::filesystem::remove(dir / "cut" / "level-03" / "level.json");
+  std::filesystem::remove_all(dir / "cut" / "level-04");
+  const CliRun r = run_mfp("adapt " + path + " -o " + (dir / "cut").string() + " --resume", dir);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("resuming after level 2"), std::string::npos) << r.out;
+  for (const char* level : {"level-03", "level-04"})
+    EXPECT_EQ(slurp(dir / "cut" / level / "cloud.csv"), slurp(dir / "full" / level / "cloud.csv")) << level;
 }
 
 TEST(CliAdapt, ResumeAfterAnIncompleteLevelGivesTheUninterruptedResults) {

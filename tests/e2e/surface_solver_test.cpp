@@ -48,7 +48,7 @@ SurfaceRun run_surface(const std::string& text) {
   SurfaceRun r;
   r.g = io::generate(c);
   const core::PointCloud& cloud = r.g.result.cloud;
-  r.s = solver::solve(cloud, io::make_problem(c, &cloud), c.solver);
+  r.s = solver::solve(cloud, io::make_problem(c), c.solver);
   EXPECT_TRUE(r.s.summary.converged) << r.s.summary.message;
   r.exact = io::exact_at(c, cloud);
   r.errors = solver::error_norms(r.s.u, r.exact);

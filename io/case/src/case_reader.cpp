@@ -75,9 +75,6 @@ class CaseReader {
     else read_metric(yaml_.require(root, "", "metric"));
     if (root["generator"]) read_generator(root["generator"]);
     if (model_) {
-      if (root["adapt"])
-        yaml_.fail(root["adapt"], "adapt",
-                   "adapt: the adaptive loop runs on flat domains; a surface model's problem takes mfp solve (docs/surfaces.md)");
       if (case_.generator.refinements > 1)
         yaml_.fail(root["generator"]["refinements"], "generator.refinements",
                    "refinements > 1 (the paper's background sequence) is for flat domains; a surface model is generated in one pass");

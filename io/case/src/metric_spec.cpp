@@ -93,14 +93,7 @@ std::unique_ptr<core::MetricField> read_background_csv(const std::string& path, 
 std::unique_ptr<core::BackgroundMesh3> read_background3_csv(const std::string& path, const std::string& key) {
   std::vector<core::Vec3> pts;
   std::vector<core::Matrix3> ms;
-  core::read_csv_columns(path, key, {"x", "y", "z", "m11", "m12", "m13", "m22", "m23", "m33"}, [&](const std::vector<double>& v, int line) {
-    core::Matrix3 m;
-    m << v[3], v[4], v[5], v[4], v[6], v[7], v[5], v[7], v[8];
-    const std::string why = core::why_not_spd3(m);
-    if (!why.empty()) throw InputError({path, line, 0, key}, why);
-    pts.emplace_back(v[0], v[1], v[2]);
-    ms.push_back(m);
-  });
+  core::read_background3_points(path, key, pts, ms);
   return std::make_unique<core::BackgroundMesh3>(std::move(pts), std::move(ms));
 }
 

@@ -18,9 +18,8 @@ solver::SpaceFunction wrap3(const std::shared_ptr<Expression>& e) {
   return [e](const core::Vec3& x) { return (*e)(x.x(), x.y(), x.z()); };
 }
 
-// A surface model's problem: its data in space, its Dirichlet conditions on the cloud's
-// curves of the same names.
-void make_surface_problem(const ProblemSpec& spec, double c_size, const core::PointCloud* cloud, solver::Problem& p) {
+// A surface model's problem: its data in space, its conditions by curve name.
+void make_surface_problem(const ProblemSpec& spec, double c_size, solver::Problem& p) {
   solver::SurfaceData& s = p.surface;
   s.diffusion = wrap3(spec.diffusion);
   s.velocity_x = wrap3(spec.velocity_x);
@@ -29,8 +28,6 @@ void make_surface_problem(const ProblemSpec& spec, double c_size, const core::Po
   s.reaction = wrap3(spec.reaction);
   s.source = wrap3(spec.source);
   s.exact = wrap3(spec.exact);
-  if (!cloud) return;
-  p.conditions.resize(cloud->curve_names.size());
   const auto exact = spec.exact;
   const solver::SpaceFunction k = s.diffusion ? s.diffusion : solver::SpaceFunction([](const core::Vec3&) { return 1.0; });
   const double step = 1e-3 * c_size;
@@ -61,14 +58,15 @@ void make_surface_problem(const ProblemSpec& spec, double c_size, const core::Po
       const solver::SpaceFunction alpha = cond.alpha_in_space, u = wrap3(exact);
       cond.value_in_space = [flux, alpha, u](const core::Vec3& x, const core::Vec3& n) { return flux(x, n) + alpha(x) * u(x); };
     }
-    for (const std::string& name : bc.curve_names)
-      for (std::size_t ci = 0; ci < cloud->curve_names.size(); ++ci)
-        if (cloud->curve_names[ci] == name) p.conditions[ci] = cond;
+    for (const std::string& name : bc.curve_names) {
+      p.conditions.push_back(cond);
+      p.condition_names.push_back(name);
+    }
   }
 }
 }  // namespace
 
-solver::Problem make_problem(const Case& c, const core::PointCloud* cloud) {
+solver::Problem make_problem(const Case& c) {
   MFP_CHECK(c.problem.has_value(), "make_problem needs a problem section");
   const ProblemSpec& spec = *c.problem;
   solver::Problem p;
@@ -76,7 +74,7 @@ solver::Problem make_problem(const Case& c, const core::PointCloud* cloud) {
   p.diffusion_where = spec.diffusion_where;
   p.source_where = spec.source ? spec.source->where() : spec.where;
   if (c.surface()) {
-    make_surface_problem(spec, c.size(), cloud, p);
+    make_surface_problem(spec, c.size(), p);
     return p;
   }
   p.diffusion = spec.diffusion ? wrap(spec.diffusion) : solver::ScalarFunction([](const core::Vec2&) { return 1.0; });

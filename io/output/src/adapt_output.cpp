@@ -163,6 +163,16 @@ std::string background_csv(const std::vector<core::Vec2>& x, const std::vector<c
   return out;
 }
 
+std::string background3_csv(const std::vector<core::Vec3>& x, const std::vector<core::Matrix3>& m) {
+  std::string out = "x,y,z,m11,m12,m13,m22,m23,m33\n";
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    const core::Matrix3& t = m[i];
+    for (double v : {x[i].x(), x[i].y(), x[i].z(), t(0, 0), t(0, 1), t(0, 2), t(1, 1), t(1, 2)}) out += format_double(v) + ',';
+    out += format_double(t(2, 2)) + '\n';
+  }
+  return out;
+}
+
 std::string level_folder(int level) {
   char name[32];
   std::snprintf(name, sizeof name, "level-%02d", level);

@@ -159,15 +159,29 @@ std::vector<LevelRecord> RunFolder::resumable_levels() const {
   return out;
 }
 
-std::shared_ptr<const core::MetricField> RunFolder::next_background(const LevelRecord& last) const {
-  const fs::path bg = dir_ / level_folder(last.level) / "background.csv";
+namespace {
+// A level's background.csv, which --resume needs.
+fs::path background_of(const fs::path& dir, const LevelRecord& last) {
+  const fs::path bg = dir / level_folder(last.level) / "background.csv";
   std::error_code ec;
   if (!last.has_next || !fs::exists(bg, ec))
     throw InputError({bg.string(), 0, 0, "--resume"}, "the last complete level has no background.csv; run without --resume");
+  return bg;
+}
+}  // namespace
+
+std::shared_ptr<const core::MetricField> RunFolder::next_background(const LevelRecord& last) const {
   std::vector<core::Vec2> pts;
   std::vector<core::Metric2> ms;
-  core::read_background_points(bg.string(), "--resume", pts, ms);
+  core::read_background_points(background_of(dir_, last).string(), "--resume", pts, ms);
   return std::make_shared<core::SmoothBackgroundMesh>(std::move(pts), std::move(ms));
+}
+
+std::shared_ptr<const core::MetricField3> RunFolder::next_background3(const LevelRecord& last) const {
+  std::vector<core::Vec3> pts;
+  std::vector<core::Matrix3> ms;
+  core::read_background3_points(background_of(dir_, last).string(), "--resume", pts, ms);
+  return std::make_shared<core::SmoothBackgroundMesh3>(std::move(pts), std::move(ms));
 }
 
 void RunFolder::start(int first_level) {
@@ -200,7 +214,10 @@ void RunFolder::write_level(const adapt::LevelResult& r, const LevelRecord& reco
   OutputSet level(dir_ / level_folder(r.level));
   const std::vector<std::array<int, 3>> triangles = triangulate_cloud(r.cloud, r.boundary);
   add_cloud_files(level, r.cloud, r.quality, r.boundary, title, columns, "cloud.vtu", &triangles);
-  if (!r.next.empty()) {
+  if (!r.next3.empty()) {
+    // A surface model's next metrics in space (the format of metric.background on surfaces).
+    level.add("background.csv", background3_csv(r.cloud.xyz, r.next3));
+  } else if (!r.next.empty()) {
     level.add("background.csv", background_csv(r.cloud.uv, r.next));
     // The same metrics for MMG, BAMG and FreeFEM: on the cloud's triangulation, with the
     // boundary segments as edges.

@@ -28,5 +28,28 @@ TEST(BackgroundMesh, NearestNodeMatchesBruteForce) {
   }
 }
 
+// The 3D field of a surface level's next metrics: at a node its own tensor (the nearest
+// weighs 16 times the others at equal distance, and the rest are far), halfway between two
+// nodes the log-Euclidean mean, which for commuting tensors is their geometric mean.
+TEST(SmoothBackgroundMesh3, ReproducesItsNodesAndInterpolatesLogarithmically) {
+  std::vector<Vec3> pts{Vec3(0, 0, 0), Vec3(1, 0, 0)};
+  std::vector<Matrix3> ms{Matrix3(Eigen::Vector3d(100.0, 1.0, 4.0).asDiagonal()), Matrix3(Eigen::Vector3d(1.0, 100.0, 4.0).asDiagonal())};
+  const SmoothBackgroundMesh3 field(pts, ms, 2);
+  const Matrix3 mid = field.at(Vec3(0.5, 0, 0));
+  EXPECT_NEAR(mid(0, 0), 10.0, 1e-9);
+  EXPECT_NEAR(mid(1, 1), 10.0, 1e-9);
+  EXPECT_NEAR(mid(2, 2), 4.0, 1e-9);
+  EXPECT_NEAR(mid(0, 1), 0.0, 1e-12);
+  // Near node 0: dominated by its tensor (weights 1 / (d^2 + d1^2 / 16)).
+  const Matrix3 near = field.at(Vec3(1e-4, 0, 0));
+  EXPECT_NEAR(near(0, 0), 100.0, 1e-3);
+  EXPECT_NEAR(near(1, 1), 1.0, 1e-4);
+  // Rotated tensors: the result stays symmetric positive definite.
+  ms[1] << 50.5, 49.5, 0, 49.5, 50.5, 0, 0, 0, 4;
+  const SmoothBackgroundMesh3 turned(pts, ms, 2);
+  const Matrix3 m = turned.at(Vec3(0.3, 0.2, 0.1));
+  EXPECT_TRUE(why_not_spd3(m).empty()) << m;
+}
+
 }  // namespace
 }  // namespace mfp::core

@@ -7,6 +7,7 @@
 #include "mfp/adapt/options.hpp"
 #include "mfp/core/metric_field.hpp"
 #include "mfp/generator/generator.hpp"
+#include "mfp/generator/surface_model.hpp"
 #include "mfp/solver/solver.hpp"
 
 #include <functional>
@@ -35,7 +36,8 @@ struct LevelResult {
   double effectivity = 0.0;  // est / err in the chosen norm
   double t_generate = 0.0, t_solve = 0.0, t_estimate = 0.0, t_fit = 0.0, t_total = 0.0;
   FitSummary fit;
-  std::vector<core::Metric2> next;    // the next level's metrics at the nodes (empty at the last level)
+  std::vector<core::Metric2> next;    // the next level's metrics at the nodes (empty at the last level); tangent planes on a surface
+  std::vector<core::Matrix3> next3;   // surface models: the same as 3D tensors
   std::size_t anisotropic_nodes = 0;  // next-level metrics with h1/h2 >= 10
   double max_stretch = 1.0;           // largest h1/h2 of the next-level metrics
 };
@@ -43,6 +45,10 @@ struct LevelResult {
 struct AdaptInputs {
   const generator::Domain* domain = nullptr;
   std::shared_ptr<const core::MetricField> initial;  // level 0's metric
+  // A surface model instead of a domain (docs/surfaces.md): its 3D metric of level 0, and
+  // when resuming the 3D background of the last completed level.
+  const generator::SurfaceModel* model = nullptr;
+  std::shared_ptr<const core::MetricField3> initial3, first_field3;
   generator::GeneratorOptions generator;
   solver::Problem problem;
   solver::SolverOptions solver;

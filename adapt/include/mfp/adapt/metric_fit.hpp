@@ -9,9 +9,11 @@
 // docs/adapt.md.)
 #pragma once
 
+#include "mfp/adapt/metric_ops.hpp"
 #include "mfp/adapt/options.hpp"
 #include "mfp/core/metric.hpp"
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -31,6 +33,11 @@ struct FitSummary {
 
 // x: node positions; edges[i]: (j, target t_ij) pairs of node i (targets > 0).
 std::vector<core::Metric2> fit_metrics(const std::vector<core::Vec2>& x, const std::vector<std::vector<std::pair<int, double>>>& edges,
+                                       const FitOptions& options, FitSummary& summary);
+
+// The same where every node has a frame of its own (EdgeFrames); each metric comes back in
+// its node's frame.
+std::vector<core::Metric2> fit_metrics(int n, const EdgeFrames& frames, const std::vector<std::vector<std::pair<int, double>>>& edges,
                                        const FitOptions& options, FitSummary& summary);
 
 // exp(S) of the symmetric matrix S = [[s0, s1], [s1, s2]] in closed form.

@@ -6,12 +6,28 @@
 #include "mfp/core/metric.hpp"
 #include "mfp/core/point_cloud.hpp"
 
+#include <functional>
 #include <vector>
 
 namespace mfp::adapt {
 
 using core::Metric2;
 using core::Vec2;
+
+// Where every node has a frame of its own (the tangent planes of a surface cloud): the edge
+// from node i to node j in i's frame, and the matrix taking vectors of j's frame to i's
+// (empty: one frame for all, as on a flat domain). Metrics are then each in its node's frame.
+struct EdgeFrames {
+  std::function<Vec2(int i, int j)> edge;
+  std::function<Eigen::Matrix2d(int i, int j)> to_frame_of;
+  // Node j's metric in node i's frame: R M R^T, R = to_frame_of(i, j) (R is orthogonal to the
+  // order of the tangent planes' turn between neighbours).
+  Metric2 in_frame_of(int i, int j, const Metric2& m) const {
+    if (!to_frame_of) return m;
+    const Eigen::Matrix2d R = to_frame_of(i, j);
+    return Metric2::from_matrix(R * m.matrix() * R.transpose());
+  }
+};
 
 // |H| = R |Lambda| R^T of a symmetric 2x2 matrix, with eigenvalues floored at `floor`.
 Metric2 absolute(const Eigen::Matrix2d& h, double floor);
@@ -40,6 +56,9 @@ Metric2 intersect(const Metric2& a, const Metric2& b);
 // by intersect(M_j, eta^2 M_i), eta = 1 / (1 + (beta - 1) l_{M_i}(x_i, x_j)), until no
 // metric changes by more than 1e-6 (at most `max_passes`). Returns the passes made.
 int gradate(const std::vector<Vec2>& x, std::vector<Metric2>& m, const std::vector<std::pair<int, int>>& edges, double beta,
+            int max_passes = 20);
+// The same with each node's metric in its own frame.
+int gradate(const EdgeFrames& frames, std::vector<Metric2>& m, const std::vector<std::pair<int, int>>& edges, double beta,
             int max_passes = 20);
 
 }  // namespace mfp::adapt

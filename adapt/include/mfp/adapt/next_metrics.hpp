@@ -18,6 +18,7 @@
 #include "mfp/adapt/metric_fit.hpp"
 #include "mfp/adapt/options.hpp"
 #include "mfp/core/metric.hpp"
+#include "mfp/core/metric_field.hpp"
 #include "mfp/core/point_cloud.hpp"
 
 #include <functional>
@@ -26,7 +27,8 @@
 namespace mfp::adapt {
 
 struct NextMetrics {
-  std::vector<core::Metric2> metrics;  // at the cloud's nodes; empty when the fit failed
+  std::vector<core::Metric2> metrics;   // at the cloud's nodes (on a surface in each node's tangent plane); empty when the fit failed
+  std::vector<core::Matrix3> metrics3;  // surface clouds: the same as 3D tensors (StencilBuilder::lifted)
   FitSummary fit;
   std::size_t anisotropic_nodes = 0;                 // metrics with h1/h2 >= 10
   double max_stretch = 1.0;                          // largest h1/h2
@@ -38,9 +40,13 @@ struct NextMetrics {
 // over the node and its neighbours whose defect is finite (the median where none is).
 std::vector<double> defect_densities(const core::PointCloud& cloud, const std::vector<double>& defect,
                                      const std::vector<std::vector<int>>& neighbours);
+// The same with the nodes' metrics given (each node's tangent-plane metric on a surface).
+std::vector<double> defect_densities(const std::vector<core::Metric2>& metrics, const std::vector<double>& defect,
+                                     const std::vector<std::vector<int>>& neighbours);
 
 // defect: f - L3 uh at every node (NaN where the PDE is not collocated).
-// domain_area: the area the normalisation spreads the points over; h_min, h_max: the
+// domain_area: the area the normalisation spreads the points over (0: the sum of the
+// nodes' areas, as on a surface); h_min, h_max: the
 // resolved bounds (AdaptOptions' zeros replaced by their defaults). on_phase, when given,
 // is called with "fit" as step 2 starts.
 NextMetrics next_metrics(const core::PointCloud& cloud, const std::vector<double>& values, const std::vector<double>& defect,

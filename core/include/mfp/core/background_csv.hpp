@@ -22,4 +22,9 @@ void read_csv_columns(const std::string& path, const std::string& key, const std
 // order, more columns allowed), each metric checked SPD.
 void read_background_points(const std::string& path, const std::string& key, std::vector<Vec2>& points, std::vector<Metric2>& metrics);
 
+// The same for a 3D background (surface models): x,y,z,m11,m12,m13,m22,m23,m33, each tensor
+// checked symmetric positive definite.
+void read_background3_points(const std::string& path, const std::string& key, std::vector<Vec3>& points,
+                             std::vector<Eigen::Matrix3d>& metrics);
+
 }  // namespace mfp::core

@@ -122,12 +122,28 @@ class BackgroundMesh3 final : public MetricField3 {
   BackgroundMesh3& operator=(const BackgroundMesh3&) = delete;
   Matrix3 at(const Vec3& x) const override;
   std::size_t nearest(const Vec3& x) const;
+  // The k nearest nodes (fewer when the mesh has fewer), nearest first, with squared distances.
+  void nearest_k(const Vec3& x, std::size_t k, std::vector<std::size_t>& index, std::vector<double>& dist2) const;
+  const std::vector<Matrix3>& metrics() const { return metrics_; }
 
  private:
   struct Tree;
   std::vector<Vec3> points_;
   std::vector<Matrix3> metrics_;
   std::unique_ptr<Tree> tree_;
+};
+
+// The 3D analogue of SmoothBackgroundMesh: the log-Euclidean mean of the k nearest nodes'
+// tensors, weighted by 1 / (d^2 + d_1^2 / 16) (d_1 the nearest node's distance).
+class SmoothBackgroundMesh3 final : public MetricField3 {
+ public:
+  SmoothBackgroundMesh3(std::vector<Vec3> points, std::vector<Matrix3> metrics, std::size_t k = 6);
+  Matrix3 at(const Vec3& x) const override;
+
+ private:
+  BackgroundMesh3 mesh_;
+  std::vector<Matrix3> logs_;
+  std::size_t k_;
 };
 
 // Empty when m is finite, symmetric and positive definite; otherwise why not.

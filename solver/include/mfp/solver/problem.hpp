@@ -59,7 +59,10 @@ struct Problem {
   ScalarFunction exact;     // optional: enables error norms
   SurfaceData surface;      // the data on a surface cloud (the flat functions above are then unused)
   // One condition per curve index of the cloud (curve_names); every boundary curve needs one.
+  // On a surface model the conditions are matched by name instead: conditions[k] holds on the
+  // curve named condition_names[k] (the clouds of a model's levels number curves as they meet them).
   std::vector<std::optional<CurveCondition>> conditions;
+  std::vector<std::string> condition_names;
   core::SourceRef where;            // the problem section
   core::SourceRef diffusion_where;  // for "k <= 0 at a node"
   core::SourceRef source_where;     // for "the source is not finite at a Dirichlet node next to ..."

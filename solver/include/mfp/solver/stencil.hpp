@@ -46,6 +46,12 @@ class StencilBuilder {
   // zero elsewhere), and a vector of node i's tangent basis in space.
   core::Vec2 conormal(int i) const;
   core::Vec3 in_space(int i, const core::Vec2& v) const;
+  // The matrix taking vectors of node j's frame to node i's: T_i^T T_j on a surface (T the
+  // tangent bases), the identity on a flat domain.
+  Eigen::Matrix2d to_frame_of(int i, int j) const;
+  // A metric of node i's tangent plane as a 3D tensor: T M T^T + n n^T sqrt(det M), whose
+  // restriction to the plane is M (the normal direction takes the mean spacing). Surfaces.
+  Eigen::Matrix3d lifted(int i, const core::Metric2& m) const;
   // Whether node i lies on a boundary of the surface (a curve that is not a shared model edge
   // or seam); on a flat domain, whether it is a boundary node.
   bool on_boundary(int i) const;

@@ -98,9 +98,8 @@ Case parse_case(const std::string& text, const std::string& path);
 // u (Dirichlet), k du/dn (Neumann) and k du/dn + alpha u (Robin) of the exact solution, with
 // du/dn by fourth-order central differences of the expression (step 1e-3 x the case size).
 // On a surface model the data are functions of (x, y, z) (Problem::surface) and the
-// conditions are matched to the cloud's curves by name: give the generated cloud (without
-// it the conditions stay unset).
-solver::Problem make_problem(const Case& c, const core::PointCloud* cloud = nullptr);
+// conditions are given by curve name (Problem::condition_names).
+solver::Problem make_problem(const Case& c);
 // The exact solution at every node of the cloud (requires problem.exact).
 std::vector<double> exact_at(const Case& c, const core::PointCloud& cloud);
 

@@ -60,6 +60,8 @@ std::string convergence_csv(const std::vector<LevelRecord>& rows);
 
 // background.csv: x,y,m11,m12,m22 in shortest round-trip decimals (read back bit for bit).
 std::string background_csv(const std::vector<core::Vec2>& x, const std::vector<core::Metric2>& m);
+// A surface model's: x,y,z,m11,m12,m13,m22,m23,m33 (the format of metric.background on surfaces).
+std::string background3_csv(const std::vector<core::Vec3>& x, const std::vector<core::Matrix3>& m);
 
 // The folder name of level k: level-00, level-01, ...
 std::string level_folder(int level);

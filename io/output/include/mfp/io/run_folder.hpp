@@ -73,6 +73,8 @@ class RunFolder {
   std::vector<LevelRecord> resumable_levels() const;
   // The metrics that level `last` wrote for the next one (its background.csv).
   std::shared_ptr<const core::MetricField> next_background(const LevelRecord& last) const;
+  // The same for a surface model's run (its background.csv holds 3D tensors).
+  std::shared_ptr<const core::MetricField3> next_background3(const LevelRecord& last) const;
 
   // Starts writing at first_level: removes the level folders from first_level on and the
   // temporaries a killed run leaves, then writes run.json.
