@@ -52,7 +52,13 @@ std::string SolveSummary::brief_report() const {
                 stencil_min, stencil_max, stencil_mean, stencils_enlarged, linear_solver.c_str(), converged ? "converged" : "FAILED",
                 residual, iterations > 0 ? (", " + std::to_string(iterations) + " iterations").c_str() : "", times.total(),
                 ranks > 1 ? (" on " + std::to_string(ranks) + " processes").c_str() : "");
-  return buf;
+  std::string out = buf;
+  if (mean_fixed) {
+    char mean[120];
+    std::snprintf(mean, sizeof mean, "; u is defined up to a constant: its mean is fixed to %.6g", mean_value);
+    out += mean;
+  }
+  return out;
 }
 
 namespace {
@@ -279,6 +285,8 @@ class Assembly {
     d = given ? *given : sample_problem(cloud, problem, *builder, options.source);
     if (given) d.load = d.f;
     s.source_means = d.unresolved_sources;
+    s.mean_fixed = d.mean_fixed;
+    s.mean_value = d.mean_target;
     s.source = options.source;
     s.times.add("coefficients", clock.seconds());
   }

@@ -109,6 +109,7 @@ TEST(SurfaceSolver, ATrimmedNurbsPatchWithAHoleIsSecondOrder) {
   const auto runs = refine("cases/surfaces/trimmed-panel.yaml", "h: 0.05", {"h: 0.1", "h: 0.05", "h: 0.025", "h: 0.0125"});
   expect_second_order(runs, false);
   EXPECT_LT(runs.back().errors.max_abs, 1e-5);
+  EXPECT_FALSE(runs.back().s.summary.mean_fixed);  // Dirichlet data fix u
 }
 
 // Neumann and Robin conditions along the conormal (a ghost node in the tangent plane), on
@@ -205,6 +206,12 @@ TEST(SurfaceSolver, AClosedSurfaceTakesTheMeanOfTheExactSolution) {
       run_surface(replaced(replaced(text, "h: 0.1", "h: 0.2"), "exact: x * y * z + 2 * x + 1", "exact: x * y * z + 2 * x + 6"));
   ASSERT_EQ(a.s.u.size(), b.s.u.size());
   for (std::size_t i = 0; i < a.s.u.size(); ++i) EXPECT_NEAR(b.s.u[i] - a.s.u[i], 5.0, 1e-9);
+  // The solve says so: the mean it fixed, the nodes' area-weighted mean of the exact solution
+  // (whose mean over the sphere is 1).
+  EXPECT_TRUE(a.s.summary.mean_fixed);
+  EXPECT_NEAR(a.s.summary.mean_value, 1.0, 0.05);
+  EXPECT_NEAR(b.s.summary.mean_value - a.s.summary.mean_value, 5.0, 1e-12);
+  EXPECT_NE(a.s.summary.brief_report().find("its mean is fixed to"), std::string::npos);
   EXPECT_LT(a.errors.max_abs, 0.05);
 }
 

@@ -484,6 +484,7 @@ nlohmann::json solve_summary_json(const solver::SolveSummary& s, const solver::E
   j["stabilization"] = {{"nodes", s.stabilized_nodes}, {"max_peclet", s.max_peclet}};
   j["source"] = s.source == solver::SourceRule::Mean ? "mean" : "point";
   j["source_means"] = s.source_means;
+  if (s.mean_fixed) j["mean_fixed"] = s.mean_value;
   j["linear_solver"] = {{"name", s.linear_solver}, {"nonzeros", s.nonzeros},   {"iterations", s.iterations},
                         {"residual", s.residual},  {"converged", s.converged}, {"message", s.message}};
   nlohmann::json times = nlohmann::json::object();

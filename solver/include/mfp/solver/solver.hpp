@@ -37,6 +37,11 @@ struct SolveSummary {
   std::size_t ghost_nodes = 0;           // one per node with a Neumann or Robin condition
   SourceRule source = SourceRule::Mean;  // what the PDE rows collocate (SolverOptions::source)
   std::size_t source_means = 0;          // interior nodes where f is not resolved at their scale (adaptive means)
+  // A surface without Dirichlet or Robin conditions and without reaction: u is defined up to
+  // a constant, and its area-weighted mean over the nodes is fixed to mean_value (the exact
+  // solution's when given, else 0; docs/surfaces.md).
+  bool mean_fixed = false;
+  double mean_value = 0.0;
   // Linear solve.
   std::string linear_solver;
   std::size_t nonzeros = 0;
