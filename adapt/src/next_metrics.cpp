@@ -155,12 +155,26 @@ NextMetrics next_metrics(const core::PointCloud& cloud, const std::vector<double
     for (int j : neighbours[i])
       if (static_cast<std::size_t>(j) > i) pairs.emplace_back(static_cast<int>(i), j);
   const std::vector<core::Metric2> normalised = out.metrics;
+  // On a surface the spacing also resolves the geometry: at most a quarter of the radius of
+  // curvature (the normal turns by at most about 14 degrees from node to node), with the
+  // curvature estimated from the normals of the node's neighbours, max |n_j - n_i| / |x_j - x_i|.
+  // The tangent-plane operators' error terms grow with curvature times spacing.
+  std::vector<double> h_geometry(n, std::numeric_limits<double>::infinity());
+  if (surface)
+    for (std::size_t i = 0; i < n; ++i) {
+      double kappa = 0.0;
+      for (int j : neighbours[i]) {
+        const double d = (cloud.xyz[j] - cloud.xyz[i]).norm();
+        if (d > 0.0) kappa = std::max(kappa, (cloud.surface_normal[j] - cloud.surface_normal[i]).norm() / d);
+      }
+      if (kappa > 0.0) h_geometry[i] = 0.25 / kappa;
+    }
   double factor = 1.0;
   // Spacing at most max_refinement times finer: density sqrt(det M) at most its square times now.
   const double density_cap = o.max_refinement * o.max_refinement;
   for (int pass = 0; pass < 8; ++pass) {
     for (std::size_t i = 0; i < n; ++i) {
-      out.metrics[i] = clip(normalised[i].scaled(factor), h_min, h_max, o.max_anisotropy);
+      out.metrics[i] = clip(normalised[i].scaled(factor), h_min, std::min(h_max, h_geometry[i]), o.max_anisotropy);
       const double density = std::sqrt(now[i].det()), next = std::sqrt(out.metrics[i].det());
       if (next > density_cap * density) out.metrics[i] = out.metrics[i].scaled(density_cap * density / next);
     }
