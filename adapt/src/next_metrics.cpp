@@ -155,10 +155,11 @@ NextMetrics next_metrics(const core::PointCloud& cloud, const std::vector<double
     for (int j : neighbours[i])
       if (static_cast<std::size_t>(j) > i) pairs.emplace_back(static_cast<int>(i), j);
   const std::vector<core::Metric2> normalised = out.metrics;
-  // On a surface the spacing also resolves the geometry: at most a quarter of the radius of
-  // curvature (the normal turns by at most about 14 degrees from node to node), with the
-  // curvature estimated from the normals of the node's neighbours, max |n_j - n_i| / |x_j - x_i|.
-  // The tangent-plane operators' error terms grow with curvature times spacing.
+  // On a surface the spacing also resolves the geometry: at most an eighth of the radius of
+  // curvature (the normal turns by about 7 degrees from node to node, and by about 20 over
+  // the estimate's stencil of three spacings' reach), with the curvature estimated from the
+  // normals of the node's neighbours, max |n_j - n_i| / |x_j - x_i|. The tangent-plane
+  // operators' error terms grow with curvature times spacing (docs/surfaces.md).
   std::vector<double> h_geometry(n, std::numeric_limits<double>::infinity());
   if (surface)
     for (std::size_t i = 0; i < n; ++i) {
@@ -167,7 +168,7 @@ NextMetrics next_metrics(const core::PointCloud& cloud, const std::vector<double
         const double d = (cloud.xyz[j] - cloud.xyz[i]).norm();
         if (d > 0.0) kappa = std::max(kappa, (cloud.surface_normal[j] - cloud.surface_normal[i]).norm() / d);
       }
-      if (kappa > 0.0) h_geometry[i] = 0.25 / kappa;
+      if (kappa > 0.0) h_geometry[i] = 0.125 / kappa;
     }
   double factor = 1.0;
   // Spacing at most max_refinement times finer: density sqrt(det M) at most its square times now.
