@@ -35,7 +35,7 @@ bool finish(std::string message, const Eigen::SparseMatrix<double>& A, const Eig
 // UMFPACK's LU (SuiteSparse, through Eigen).
 class UmfpackSolver final : public LinearSolver {
  public:
-  bool factorize(const Eigen::SparseMatrix<double>& A, const Partition&, const SolverOptions&, SolveSummary& s) override {
+  bool factorize(Eigen::SparseMatrix<double>& A, const Partition&, const SolverOptions&, SolveSummary& s) override {
     Stopwatch clock;
     s.linear_solver = "direct (UMFPACK)";
     A_ = &A;
@@ -58,7 +58,7 @@ class UmfpackSolver final : public LinearSolver {
 // Eigen's BiCGSTAB with an ILUT preconditioner.
 class EigenIterativeSolver final : public LinearSolver {
  public:
-  bool factorize(const Eigen::SparseMatrix<double>& A, const Partition&, const SolverOptions& options, SolveSummary& s) override {
+  bool factorize(Eigen::SparseMatrix<double>& A, const Partition&, const SolverOptions& options, SolveSummary& s) override {
     Stopwatch clock;
     s.linear_solver = "BiCGSTAB + ILUT";
     A_ = &A;

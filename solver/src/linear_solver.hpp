@@ -27,12 +27,16 @@ class LinearSolver {
  public:
   virtual ~LinearSolver() = default;
   // A holds the rows this process owns (the others empty). False, with s.message, when the
-  // factorisation or the preconditioner's set-up fails.
-  virtual bool factorize(const Eigen::SparseMatrix<double>& A, const Partition& part, const SolverOptions& options, SolveSummary& s) = 0;
+  // factorisation or the preconditioner's set-up fails. A solver that works on a copy of its
+  // own (reads_matrix() false) releases A once it holds the copy, before its set-up.
+  virtual bool factorize(Eigen::SparseMatrix<double>& A, const Partition& part, const SolverOptions& options, SolveSummary& s) = 0;
   // Solves A x = b, b given in the rows this process owns; x is every unknown, on every
   // process. False, with s.message, when the solve fails or its relative residual
   // ||A x - b|| / ||b|| (recorded in s.residual, the largest over the calls) is above 1e-6.
   virtual bool solve(const Eigen::VectorXd& b, Eigen::VectorXd& x, SolveSummary& s) = 0;
+  // Whether solve() still reads the matrix given to factorize() (Eigen's solvers do; PETSc
+  // works on its own copy, so the caller may release its matrix once factorize() is done).
+  virtual bool reads_matrix() const { return true; }
 };
 
 // The solver that options.linear_solver picks for `unknowns` unknowns in `processes`

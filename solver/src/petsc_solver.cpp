@@ -97,6 +97,7 @@ std::string petsc_message(PetscErrorCode code) {
 
 class PetscSolver final : public LinearSolver {
  public:
+  bool reads_matrix() const override { return false; }
   explicit PetscSolver(bool direct) : direct_(direct) {}
   ~PetscSolver() override {
     if (!running()) return;
@@ -105,7 +106,7 @@ class PetscSolver final : public LinearSolver {
     if (options_) PetscOptionsDestroy(&options_);
   }
 
-  bool factorize(const Eigen::SparseMatrix<double>& A, const Partition& part, const SolverOptions& options, SolveSummary& s) override {
+  bool factorize(Eigen::SparseMatrix<double>& A, const Partition& part, const SolverOptions& options, SolveSummary& s) override {
     ensure_petsc();
     Stopwatch clock;
     s.linear_solver = "PETSc";
@@ -135,7 +136,7 @@ class PetscSolver final : public LinearSolver {
  private:
   // Rows this process owns become one contiguous range of PETSc's numbering, in the order of
   // the unknowns; index_[r] is unknown r's PETSc row.
-  PetscErrorCode set_up(const Eigen::SparseMatrix<double>& A, const Partition& part, const SolverOptions& options, SolveSummary& s) {
+  PetscErrorCode set_up(Eigen::SparseMatrix<double>& A, const Partition& part, const SolverOptions& options, SolveSummary& s) {
     const int n = static_cast<int>(A.rows());
     std::vector<int> count(static_cast<std::size_t>(part.size), 0);
     for (int r = 0; r < n; ++r) ++count[static_cast<std::size_t>(part.size == 1 ? 0 : part.rank_of[static_cast<std::size_t>(r)])];
@@ -150,32 +151,37 @@ class PetscSolver final : public LinearSolver {
       if (owner == part.rank) local_.push_back(r);
     }
     const PetscInt nlocal = static_cast<PetscInt>(local_.size());
-    const Eigen::SparseMatrix<double, Eigen::RowMajor> R = A;
-    std::vector<PetscInt> diagonal(local_.size(), 0), off(local_.size(), 0);
-    for (std::size_t k = 0; k < local_.size(); ++k)
-      for (Eigen::SparseMatrix<double, Eigen::RowMajor>::InnerIterator it(R, local_[k]); it; ++it) {
-        const int col = index_[static_cast<std::size_t>(it.col())];
-        (col >= first && col < first + nlocal ? diagonal : off)[k]++;
+    {
+      // The rows in row order, then the caller's matrix released: the copies do not all stand
+      // in memory while hypre sets up (reads_matrix() is false).
+      Eigen::SparseMatrix<double, Eigen::RowMajor> R = A;
+      A = Eigen::SparseMatrix<double>();
+      std::vector<PetscInt> diagonal(local_.size(), 0), off(local_.size(), 0);
+      for (std::size_t k = 0; k < local_.size(); ++k)
+        for (Eigen::SparseMatrix<double, Eigen::RowMajor>::InnerIterator it(R, local_[k]); it; ++it) {
+          const int col = index_[static_cast<std::size_t>(it.col())];
+          (col >= first && col < first + nlocal ? diagonal : off)[k]++;
+        }
+      PetscCall(MatCreate(PETSC_COMM_WORLD, &A_));
+      PetscCall(MatSetSizes(A_, nlocal, nlocal, n, n));
+      PetscCall(MatSetType(A_, MATAIJ));
+      PetscCall(MatSeqAIJSetPreallocation(A_, 0, diagonal.data()));
+      PetscCall(MatMPIAIJSetPreallocation(A_, 0, diagonal.data(), 0, off.data()));
+      std::vector<PetscInt> cols;
+      std::vector<PetscScalar> values;
+      for (int r : local_) {
+        cols.clear();
+        values.clear();
+        for (Eigen::SparseMatrix<double, Eigen::RowMajor>::InnerIterator it(R, r); it; ++it) {
+          cols.push_back(index_[static_cast<std::size_t>(it.col())]);
+          values.push_back(it.value());
+        }
+        const PetscInt row = index_[static_cast<std::size_t>(r)];
+        PetscCall(MatSetValues(A_, 1, &row, static_cast<PetscInt>(cols.size()), cols.data(), values.data(), INSERT_VALUES));
       }
-    PetscCall(MatCreate(PETSC_COMM_WORLD, &A_));
-    PetscCall(MatSetSizes(A_, nlocal, nlocal, n, n));
-    PetscCall(MatSetType(A_, MATAIJ));
-    PetscCall(MatSeqAIJSetPreallocation(A_, 0, diagonal.data()));
-    PetscCall(MatMPIAIJSetPreallocation(A_, 0, diagonal.data(), 0, off.data()));
-    std::vector<PetscInt> cols;
-    std::vector<PetscScalar> values;
-    for (int r : local_) {
-      cols.clear();
-      values.clear();
-      for (Eigen::SparseMatrix<double, Eigen::RowMajor>::InnerIterator it(R, r); it; ++it) {
-        cols.push_back(index_[static_cast<std::size_t>(it.col())]);
-        values.push_back(it.value());
-      }
-      const PetscInt row = index_[static_cast<std::size_t>(r)];
-      PetscCall(MatSetValues(A_, 1, &row, static_cast<PetscInt>(cols.size()), cols.data(), values.data(), INSERT_VALUES));
+      PetscCall(MatAssemblyBegin(A_, MAT_FINAL_ASSEMBLY));
+      PetscCall(MatAssemblyEnd(A_, MAT_FINAL_ASSEMBLY));
     }
-    PetscCall(MatAssemblyBegin(A_, MAT_FINAL_ASSEMBLY));
-    PetscCall(MatAssemblyEnd(A_, MAT_FINAL_ASSEMBLY));
 
     PetscCall(KSPCreate(PETSC_COMM_WORLD, &ksp_));
     PetscCall(KSPSetOperators(ksp_, A_, A_));

@@ -10,6 +10,10 @@
 
 #include <Eigen/Sparse>
 
+#ifdef __GLIBC__
+#include <malloc.h>
+#endif
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -340,14 +344,25 @@ class Assembly {
     s.times.add("stencils", clock.seconds());
   }
 
-  // Every row's shape functions (choose_weights_at), in parallel over the nodes.
-  void choose_weights() {
+  // Every row's shape functions (choose_weights_at) and, at once, its rows (assemble_row),
+  // in parallel over the nodes: a node's weights are released as soon as its rows hold them,
+  // so that they never all stand in memory (6 x 12 doubles a node).
+  void choose_weights_and_rows(System& sys) {
     Stopwatch clock;
     weights.assign(n_nodes, {});
     enlarged.assign(n_nodes, 0);
     repaired.assign(n_nodes, 0);
+    full_rank.assign(n_nodes, 0);
+    condition.assign(n_nodes, 0.0);
+    begin_rows(sys);
 #pragma omp parallel for schedule(dynamic, 256)
-    for (int i = first; i < last; ++i) choose_weights_at(i);
+    for (int i = first; i < last; ++i) {
+      choose_weights_at(i);
+      full_rank[i] = weights[i].full_rank;
+      condition[i] = weights[i].condition;
+      assemble_row(i, sys);
+      weights[i] = ShapeWeights();
+    }
     s.times.add("shape_functions", clock.seconds());
   }
 
@@ -365,8 +380,8 @@ class Assembly {
       s.stencils_enlarged += enlarged[i];
       s.stencils_reweighted += repaired[i] == 1;
       s.stencils_nonpositive += repaired[i] == 2;
-      if (weights[i].full_rank) {
-        s.max_condition = std::max(s.max_condition, weights[i].condition);
+      if (full_rank[i]) {
+        s.max_condition = std::max(s.max_condition, condition[i]);
       } else {
         if (failed == 0) first_failed = i;
         ++failed;
@@ -396,40 +411,45 @@ class Assembly {
 
   NodeData take_data() { return std::move(d); }
 
-  // One row per node and one per ghost, each equilibrated (largest entry 1), then the matrix.
-  void assemble_rows(System& sys) {
-    Stopwatch clock;
+  // The buffers of the rows: one row per node and one per ghost.
+  void begin_rows(System& sys) {
     sys.n_nodes = n_nodes;
     sys.n_unknowns = n_unknowns;
     sys.part = part;
     sys.fixed.assign(n_unknowns, 0);
     sys.failed.assign(n_unknowns, 0);
     sys.scale = Eigen::VectorXd::Ones(n_unknowns);
-    std::vector<std::vector<std::pair<int, double>>> rows(n_unknowns);
-    Eigen::VectorXd rhs(n_unknowns);
-    std::vector<char> stabilized(n_nodes, 0);
-    // Rows whose streamline term needs the source at a Dirichlet node where it is not finite.
-    std::vector<char> needs_missing_source(n_nodes, 0);
-    std::vector<double> peclet(n_nodes, 0.0);
-    auto store = [&](int row, const std::vector<int>& st, std::vector<double>& coef, double b) {
-      double scale = 0.0;
-      for (double v : coef) scale = std::max(scale, std::abs(v));
-      scale = scale > 0.0 ? 1.0 / scale : 1.0;
-      rows[row].reserve(st.size());
-      for (std::size_t j = 0; j < st.size(); ++j)
-        if (coef[j] != 0.0) rows[row].emplace_back(st[j], coef[j] * scale);
-      rhs(row) = b * scale;
-      sys.scale(row) = scale;
-    };
-#pragma omp parallel for schedule(dynamic, 256)
-    for (int i = first; i < last; ++i) {
+    rows.assign(n_unknowns, {});
+    rhs = Eigen::VectorXd(n_unknowns);
+    stabilized.assign(n_nodes, 0);
+    needs_missing_source.assign(n_nodes, 0);
+    peclet.assign(n_nodes, 0.0);
+  }
+
+  // A row equilibrated (largest entry 1).
+  void store(System& sys, int row, const std::vector<int>& st, std::vector<double>& coef, double b) {
+    double scale = 0.0;
+    for (double v : coef) scale = std::max(scale, std::abs(v));
+    scale = scale > 0.0 ? 1.0 / scale : 1.0;
+    rows[row].reserve(st.size());
+    for (std::size_t j = 0; j < st.size(); ++j)
+      if (coef[j] != 0.0) rows[row].emplace_back(st[j], coef[j] * scale);
+    rhs(row) = b * scale;
+    sys.scale(row) = scale;
+  }
+
+  // The rows of node i (its PDE or condition, and its ghost's flux condition) from its shape
+  // functions. Thread-safe across nodes.
+  void assemble_row(int i, System& sys) {
+    {
+      auto store = [&](int row, const std::vector<int>& st, std::vector<double>& coef, double b) { this->store(sys, row, st, coef, b); };
       if (!weights[i].full_rank) {
         // Only with tolerate_failed: the row (and its ghost's) stays empty.
         sys.failed[i] = 1;
         if (ghost_of[i] >= 0) sys.failed[ghost_of[i]] = 1;
         rhs(i) = 0.0;
         if (ghost_of[i] >= 0) rhs(ghost_of[i]) = 0.0;
-        continue;
+        return;
       }
       const auto& st = stencils[i];
       const auto& W = weights[i].weights;
@@ -483,6 +503,11 @@ class Assembly {
         store(ghost_of[i], st, coef, d.g[i]);
       }
     }
+  }
+
+  // The rows after every node's: the mean's row of a closed surface, the checks, the matrix.
+  void finish_rows(System& sys) {
+    Stopwatch clock;
     if (d.mean_fixed && part.owns(n_unknowns - 1)) {
       // The mean's row: sum_i w_i u_i = target sum_i w_i, equilibrated.
       const int row = n_unknowns - 1;
@@ -506,23 +531,34 @@ class Assembly {
     // Rows of nodes outside this process's block stay empty.
     for (int r = 0; r < n_unknowns; ++r)
       if (!part.owns(r)) rhs(r) = 0.0;
-    std::vector<Eigen::Triplet<double>> triplets;
-    for (int r = 0; r < n_unknowns; ++r)
-      for (const auto& [j, v] : rows[r]) triplets.emplace_back(r, j, v);
     for (int i = first; i < last; ++i) {
       s.stabilized_nodes += stabilized[i];
       s.max_peclet = std::max(s.max_peclet, peclet[i]);
     }
     s.stabilized_nodes = static_cast<std::size_t>(detail::sum_across(static_cast<long long>(s.stabilized_nodes)));
     s.max_peclet = detail::max_across(s.max_peclet);
-    rows.clear();
-    rows.shrink_to_fit();
+    // The matrix straight from the rows (no row has a column twice): every column's entries
+    // counted, reserved, then inserted row after row (so in order within each column), each
+    // row released once it is in; no triplet list and no transposed copy stand beside them.
     Eigen::SparseMatrix<double>& A = sys.A;
     A.resize(n_unknowns, n_unknowns);
-    A.setFromTriplets(triplets.begin(), triplets.end());
-    triplets.clear();
-    triplets.shrink_to_fit();
+    Eigen::VectorXi per_column = Eigen::VectorXi::Zero(n_unknowns);
+    for (const auto& row : rows)
+      for (const auto& entry : row) ++per_column(entry.first);
+    A.reserve(per_column);
+    for (int r = 0; r < n_unknowns; ++r) {
+      for (const auto& [j, v] : rows[r]) A.insert(r, j) = v;
+      std::vector<std::pair<int, double>>().swap(rows[r]);
+    }
+    rows.clear();
+    rows.shrink_to_fit();
     A.makeCompressed();
+#ifdef __GLIBC__
+    // The rows were many small blocks, freed now: give their pages back to the system before
+    // the linear solver allocates its own (glibc keeps freed small blocks otherwise, and the
+    // solver's large arrays come from elsewhere).
+    malloc_trim(0);
+#endif
     sys.rhs = std::move(rhs);
     s.nonzeros = static_cast<std::size_t>(detail::sum_across(static_cast<long long>(A.nonZeros())));
     s.ghost_nodes = ghost_pos.size();
@@ -645,8 +681,15 @@ class Assembly {
   std::vector<double> k_all, f_all;  // k and f at nodes and ghosts
   std::optional<StencilBuilder> builder;
   std::vector<std::vector<int>> stencils;
-  std::vector<ShapeWeights> weights;
-  std::vector<char> enlarged, repaired;
+  std::vector<ShapeWeights> weights;  // a node's, while its rows are assembled
+  std::vector<char> enlarged, repaired, full_rank;
+  std::vector<double> condition;
+  // The rows being assembled (begin_rows .. finish_rows).
+  std::vector<std::vector<std::pair<int, double>>> rows;
+  Eigen::VectorXd rhs;
+  std::vector<char> stabilized;
+  std::vector<char> needs_missing_source;  // rows whose streamline term needs the source at a Dirichlet node where it is not finite
+  std::vector<double> peclet;
 };
 
 // Stencils, shape functions and assembly. Returns false, with summary.message set, when
@@ -666,9 +709,9 @@ bool assemble(const core::PointCloud& cloud, const Problem& problem, const Solve
   a.sample(sampled);
   a.add_ghosts();
   a.build_stencils();
-  a.choose_weights();
+  a.choose_weights_and_rows(sys);
   if (!a.check_stencils(tolerate_failed)) return false;
-  a.assemble_rows(sys);
+  a.finish_rows(sys);
   sys.data = a.take_data();
   return true;
 }
@@ -679,7 +722,7 @@ bool solve_system(const core::PointCloud& cloud, const Problem& problem, const S
   s.ranks = processes().size;
   if (!assemble(cloud, problem, options, s, sys, false)) return false;
   linear = detail::make_linear_solver(options, static_cast<std::size_t>(sys.n_unknowns), sys.part.size);
-  if (!linear->factorize(sys.A, sys.part, options, s)) return false;
+  if (!linear->factorize(sys.A, sys.part, options, s)) return false;  // PETSc's releases sys.A
   return linear->solve(sys.rhs, x, s);
 }
 
