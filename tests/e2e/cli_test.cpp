@@ -1,6 +1,7 @@
 // The mfp command line: good runs write the documented files; every bad input gets one
 // line on stderr naming the file, line and key, exit code 2, and no output.
 #include "cli_support.hpp"
+#include "mfp/io/adapt_output.hpp"
 #include "mfp/io/plot.hpp"
 #include "mfp/io/run_folder.hpp"
 #include "mfp/solver/options.hpp"
@@ -774,46 +775,49 @@ TEST(CliAdapt, SmallAdaptiveRunWritesLevelsAndAFallingConvergenceTable) {
 // 3D tensors), the levels regenerated on the model; a cut run resumes to the same clouds.
 TEST(CliAdapt, OnASurfaceModelTheErrorFallsAndTheRunResumes) {
   const auto dir = test::temp_dir("cli-adapt-surface");
-  // The shipped case with its defaults: rate, effectivity and the uniform run at equal points
-  // (issue 16's measures), on the last four of its seven levels.
-  const std::string shipped = test::source_path("cases/surfaces/sphere-peak.yaml");
-  const CliRun full = run_mfp("adapt " + shipped + " -o " + (dir / "shipped").string() + " --baseline", dir);
+  // The shipped case with its defaults but a point budget of 30000 (the CI's time; the full
+  // case is docs/surfaces.md's table): rate, effectivity and the uniform run at equal points
+  // (issue 16's measures) on its last four levels.
+  std::string text = slurp(test::source_path("cases/surfaces/sphere-peak.yaml"));
+  const auto at = text.find("  max_points: 100000");
+  ASSERT_NE(at, std::string::npos);
+  text.replace(at, 20, "  max_points: 30000");
+  const std::string path = test::write_file(dir / "peak.yaml", text);
+  const CliRun full = run_mfp("adapt " + path + " -o " + (dir / "full").string() + " --baseline", dir);
   ASSERT_EQ(full.code, 0) << full.err;
-  const auto rows = csv_rows(dir / "shipped" / "convergence.csv");
-  ASSERT_EQ(rows.size(), 7u);
+  const auto rows = csv_rows(dir / "full" / "convergence.csv");
+  ASSERT_GE(rows.size(), 6u) << full.out;
   std::vector<std::pair<double, double>> last4;
-  for (std::size_t k = 3; k < 7; ++k) {
+  for (std::size_t k = rows.size() - 4; k < rows.size(); ++k) {
     last4.emplace_back(std::stod(rows[k][1]), std::stod(rows[k][2]));
     const double effectivity = std::stod(rows[k][5]);
     EXPECT_GE(effectivity, 0.5) << "level " << k;
     EXPECT_LE(effectivity, 2.0) << "level " << k;
   }
   EXPECT_GE(-io::loglog_slope(last4, 4), 0.9) << full.out;
-  // Fewer points than the uniform run at equal error, by 3x at least: the uniform level 4's
+  // Fewer points than the uniform run at equal error, by 3x at least: the last uniform level's
   // error is reached with less than a third of its points.
-  const auto uniform = csv_rows(dir / "shipped" / "uniform" / "convergence.csv");
-  ASSERT_GE(uniform.size(), 5u);
-  const double u_points = std::stod(uniform[4][1]), u_err = std::stod(uniform[4][2]);
+  const auto uniform = csv_rows(dir / "full" / "uniform" / "convergence.csv");
+  ASSERT_GE(uniform.size(), 4u);
+  const double u_points = std::stod(uniform.back()[1]), u_err = std::stod(uniform.back()[2]);
   std::size_t k = 0;
   while (k < rows.size() && std::stod(rows[k][2]) > u_err) ++k;
   ASSERT_LT(k, rows.size());
   EXPECT_LT(3.0 * std::stod(rows[k][1]), u_points);
-  EXPECT_EQ(slurp(dir / "shipped" / "level-02" / "background.csv").rfind("x,y,z,m11,m12,m13,m22,m23,m33\n", 0), 0u);
-  // A cut run resumes to the same clouds.
-  std::string text = slurp(shipped);
-  const auto at = text.find("  levels: 7");
-  ASSERT_NE(at, std::string::npos);
-  text.replace(at, 11, "  levels: 5");
-  const std::string path = test::write_file(dir / "peak.yaml", text);
-  ASSERT_EQ(run_mfp("adapt " + path + " -o " + (dir / "full").string(), dir).code, 0);
-  ASSERT_EQ(run_mfp("adapt " + path + " -o " + (dir / "cut").string(), dir).code, 0);
-  std::filesystem::remove(dir / "cut" / "level-03" / "level.json");
-  std::filesystem::remove_all(dir / "cut" / "level-04");
+  EXPECT_EQ(slurp(dir / "full" / "level-02" / "background.csv").rfind("x,y,z,m11,m12,m13,m22,m23,m33\n", 0), 0u);
+  // A run cut during its level 4 resumes to the same clouds (from level 3's background.csv).
+  std::filesystem::create_directories(dir / "cut");
+  std::filesystem::copy(dir / "full", dir / "cut", std::filesystem::copy_options::recursive);
+  std::filesystem::remove_all(dir / "cut" / "uniform");
+  std::filesystem::remove(dir / "cut" / "level-04" / "level.json");
+  for (std::size_t l = 5; l < rows.size(); ++l) std::filesystem::remove_all(dir / "cut" / io::level_folder(static_cast<int>(l)));
   const CliRun r = run_mfp("adapt " + path + " -o " + (dir / "cut").string() + " --resume", dir);
   ASSERT_EQ(r.code, 0) << r.err;
-  EXPECT_NE(r.out.find("resuming after level 2"), std::string::npos) << r.out;
-  for (const char* level : {"level-03", "level-04"})
+  EXPECT_NE(r.out.find("resuming after level 3"), std::string::npos) << r.out;
+  for (std::size_t l = 4; l < rows.size(); ++l) {
+    const std::string level = io::level_folder(static_cast<int>(l));
     EXPECT_EQ(slurp(dir / "cut" / level / "cloud.csv"), slurp(dir / "full" / level / "cloud.csv")) << level;
+  }
 }
 
 TEST(CliAdapt, ResumeAfterAnIncompleteLevelGivesTheUninterruptedResults) {
