@@ -171,7 +171,7 @@ int run_bench(const std::vector<std::string>& paths, const std::string& out_dir,
     bool is_adaptive = false;
     try {
       const io::Case c = io::read_case(f);
-      is_adaptive = c.problem && c.has_adapt && !c.surface();
+      is_adaptive = c.problem && c.has_adapt;
     } catch (const InputError&) {
       // Reported by the table that loads it.
     }

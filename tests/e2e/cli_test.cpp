@@ -17,6 +17,7 @@
 #include <array>
 #include <cstdio>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 namespace mfp {
@@ -918,6 +919,33 @@ TEST(CliBench, AdaptiveCasesGetTheAdaptiveAgainstUniformTable) {
 
 // A case whose level 0 fails (the iterative solver gets one iteration): bench reports the
 // failure and goes on (it read the last level of an empty run before).
+// A surface model's adaptive case is a benchmark like a flat one: the adaptive and the
+// uniform row, its error lower than the uniform run's at its points.
+TEST(CliBench, ASurfaceCaseGetsTheAdaptiveAgainstUniformRows) {
+  const auto dir = test::temp_dir("cli-bench-surface");
+  std::string text = slurp(test::source_path("cases/surfaces/sphere-peak.yaml"));
+  const auto at = text.find("  levels: 7");
+  ASSERT_NE(at, std::string::npos);
+  text.replace(at, 11, "  levels: 4");
+  const std::string path = test::write_file(dir / "sphere-peak.yaml", text);
+  const CliRun r = run_mfp("bench " + path + " -o " + (dir / "out").string(), dir);
+  ASSERT_EQ(r.code, 0) << r.err;
+  std::istringstream in(r.out);
+  std::string line;
+  std::map<std::string, double> err_of;
+  while (std::getline(in, line)) {
+    std::istringstream row(line);
+    std::string name, mode, eff, range;
+    double levels = 0, points = 0, err = 0, rate = 0, t = -1;
+    if (!(row >> name >> mode >> levels >> points >> err >> rate >> eff >> range >> t)) continue;
+    EXPECT_EQ(name, "sphere-peak");
+    err_of[mode] = err;
+  }
+  ASSERT_EQ(err_of.size(), 2u) << r.out;
+  EXPECT_LT(err_of["adaptive"], err_of["uniform"]) << r.out;
+  EXPECT_NE(r.out.find("against uniform: adaptive err_max lower on 1 of 1"), std::string::npos) << r.out;
+}
+
 TEST(CliBench, ALevelZeroFailureIsReportedNotACrash) {
   const auto dir = test::temp_dir("cli-bench-fail");
   const std::string path =
