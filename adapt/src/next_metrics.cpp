@@ -118,7 +118,7 @@ NextMetrics next_metrics(const core::PointCloud& cloud, const std::vector<double
       for (auto& [j, t] : e) t = std::max(t / tau, 1e-12);
     FitOptions fo = o.fit;
     fo.anisotropic = o.anisotropic;
-    fitted = surface ? fit_metrics(static_cast<int>(n), frames, targets, fo, out.fit) : fit_metrics(cloud.uv, targets, fo, out.fit);
+    fitted = fit_metrics(static_cast<int>(n), frames, targets, fo, out.fit);
     if (!out.fit.usable) {
       out.seconds_fit = clock.seconds();
       return out;
@@ -179,8 +179,7 @@ NextMetrics next_metrics(const core::PointCloud& cloud, const std::vector<double
       const double density = std::sqrt(now[i].det()), next = std::sqrt(out.metrics[i].det());
       if (next > density_cap * density) out.metrics[i] = out.metrics[i].scaled(density_cap * density / next);
     }
-    if (surface) gradate(frames, out.metrics, pairs, o.gradation);
-    else gradate(cloud.uv, out.metrics, pairs, o.gradation);
+    gradate(frames, out.metrics, pairs, o.gradation);
     double count = 0.0;
     for (std::size_t i = 0; i < n; ++i) count += std::sqrt(out.metrics[i].det()) * area[i];
     if (!std::isfinite(count) || !(count > 0.0)) {

@@ -104,6 +104,24 @@ struct NodeData {
   std::vector<double> mean_weight;
 };
 
+// The condition node i carries: of its curve and, at a joint, the curve before it (not the
+// model edges inside a surface), the one with the strongest condition (Dirichlet, then Robin,
+// then Neumann); condition[c] is curve c's. A curve without one is bad input; nullptr when
+// the node has no curve.
+const CurveCondition* node_condition(const core::PointCloud& cloud, std::size_t i, const std::vector<const CurveCondition*>& condition,
+                                     const Problem& problem) {
+  auto rank = [](BcType t) { return t == BcType::Dirichlet ? 0 : (t == BcType::Robin ? 1 : 2); };
+  const CurveCondition* chosen = nullptr;
+  for (int curve : {cloud.curve[i], cloud.curve_prev[i]}) {
+    if (curve < 0 || (!cloud.curve_inside.empty() && cloud.curve_inside[static_cast<std::size_t>(curve)])) continue;
+    const CurveCondition* cond = static_cast<std::size_t>(curve) < condition.size() ? condition[static_cast<std::size_t>(curve)] : nullptr;
+    if (cond == nullptr)
+      throw InputError(problem.where.child("boundary"), "boundary curve '" + cloud.curve_names[curve] + "' has no condition");
+    if (!chosen || rank(cond->type) < rank(chosen->type)) chosen = cond;
+  }
+  return chosen;
+}
+
 std::string at_space(const core::PointCloud& c, std::size_t i) {
   std::ostringstream out;
   out.precision(10);
@@ -137,18 +155,9 @@ NodeData sample_on_surface(const core::PointCloud& cloud, const Problem& problem
       throw InputError(problem.diffusion_where, msg.str());
     }
     if (stencils.on_boundary(static_cast<int>(i))) {
-      const CurveCondition* chosen = nullptr;
-      for (int curve : {cloud.curve[i], cloud.curve_prev[i]}) {
-        if (curve < 0 || cloud.curve_inside[static_cast<std::size_t>(curve)]) continue;
-        const CurveCondition* cond = condition[static_cast<std::size_t>(curve)];
-        if (cond == nullptr)
-          throw InputError(problem.where.child("boundary"), "boundary curve '" + cloud.curve_names[curve] + "' has no condition");
-        MFP_CHECK(static_cast<bool>(cond->value_in_space), "a condition on a surface model needs its value in space");
-        // At a joint of two curves the stronger condition wins: Dirichlet, then Robin, then Neumann.
-        auto rank = [](BcType t) { return t == BcType::Dirichlet ? 0 : (t == BcType::Robin ? 1 : 2); };
-        if (!chosen || rank(cond->type) < rank(chosen->type)) chosen = cond;
-      }
+      const CurveCondition* chosen = node_condition(cloud, i, condition, problem);
       MFP_CHECK(chosen != nullptr, "a boundary node of the surface without a boundary curve");
+      MFP_CHECK(static_cast<bool>(chosen->value_in_space), "a condition on a surface model needs its value in space");
       d.bc[i] = node_bc(chosen->type);
       d.g[i] = chosen->value_in_space(x, stencils.in_space(static_cast<int>(i), stencils.conormal(static_cast<int>(i))));
       if (chosen->type == BcType::Robin) d.alpha[i] = chosen->alpha_in_space(x);
@@ -198,6 +207,9 @@ NodeData sample_problem(const core::PointCloud& cloud, const Problem& problem, c
   NodeData d;
   for (auto* v : {&d.k, &d.ax, &d.ay, &d.c, &d.f, &d.g, &d.alpha}) v->assign(n, 0.0);
   d.bc.assign(n, NodeBc::Interior);
+  std::vector<const CurveCondition*> condition(cloud.curve_names.size(), nullptr);
+  for (std::size_t c = 0; c < condition.size() && c < problem.conditions.size(); ++c)
+    if (problem.conditions[c]) condition[c] = &*problem.conditions[c];
   bool any_fixing = false;
   for (std::size_t i = 0; i < n; ++i) {
     const Vec2& p = cloud.uv[i];
@@ -208,17 +220,7 @@ NodeData sample_problem(const core::PointCloud& cloud, const Problem& problem, c
       throw InputError(problem.diffusion_where, msg.str());
     }
     if (cloud.kind[i] != NodeKind::Interior) {
-      // At a joint of two curves the stronger condition wins: Dirichlet, then Robin, then Neumann.
-      const CurveCondition* chosen = nullptr;
-      for (int curve : {cloud.curve[i], cloud.curve_prev[i]}) {
-        if (curve < 0) continue;
-        const CurveCondition* cond =
-            curve < static_cast<int>(problem.conditions.size()) && problem.conditions[curve] ? &*problem.conditions[curve] : nullptr;
-        if (cond == nullptr)
-          throw InputError(problem.where.child("boundary"), "boundary curve '" + cloud.curve_names[curve] + "' has no condition");
-        auto rank = [](BcType t) { return t == BcType::Dirichlet ? 0 : (t == BcType::Robin ? 1 : 2); };
-        if (!chosen || rank(cond->type) < rank(chosen->type)) chosen = cond;
-      }
+      const CurveCondition* chosen = node_condition(cloud, i, condition, problem);
       MFP_CHECK(chosen != nullptr, "a boundary node without a curve");
       d.bc[i] = node_bc(chosen->type);
       d.g[i] = chosen->value(p, cloud.normal[i]);

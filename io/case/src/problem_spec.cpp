@@ -18,6 +18,23 @@ solver::SpaceFunction wrap3(const std::shared_ptr<Expression>& e) {
   return [e](const core::Vec3& x) { return (*e)(x.x(), x.y(), x.z()); };
 }
 
+// The datum g of a boundary condition, a function of the position and the outward normal (P:
+// Vec2 on a flat domain, Vec3 on a surface): its value, or u, k du/dn or k du/dn + alpha u of
+// the exact solution (`flux` gives k du/dn); `wrap` makes an expression a function of P.
+template <class P, class Wrap, class Flux>
+std::function<double(const P&, const P&)> condition_value(const ProblemSpec::Boundary& bc, const std::shared_ptr<Expression>& exact,
+                                                          Wrap wrap, Flux flux) {
+  if (bc.value) {
+    const auto v = wrap(bc.value);
+    return [v](const P& x, const P&) { return v(x); };
+  }
+  const auto u = wrap(exact);
+  if (bc.type == solver::BcType::Dirichlet) return [u](const P& x, const P&) { return u(x); };
+  if (bc.type == solver::BcType::Neumann) return flux;
+  const auto alpha = wrap(bc.alpha);
+  return [flux, alpha, u](const P& x, const P& n) { return flux(x, n) + alpha(x) * u(x); };
+}
+
 // A surface model's problem: its data in space, its conditions by curve name.
 void make_surface_problem(const ProblemSpec& spec, double c_size, solver::Problem& p) {
   solver::SurfaceData& s = p.surface;
@@ -46,18 +63,7 @@ void make_surface_problem(const ProblemSpec& spec, double c_size, solver::Proble
     cond.type = bc.type;
     cond.where = bc.where;
     if (bc.type == solver::BcType::Robin) cond.alpha_in_space = wrap3(bc.alpha);
-    if (bc.value) {
-      const solver::SpaceFunction v = wrap3(bc.value);
-      cond.value_in_space = [v](const core::Vec3& x, const core::Vec3&) { return v(x); };
-    } else if (bc.type == solver::BcType::Dirichlet) {
-      const solver::SpaceFunction u = wrap3(exact);
-      cond.value_in_space = [u](const core::Vec3& x, const core::Vec3&) { return u(x); };
-    } else if (bc.type == solver::BcType::Neumann) {
-      cond.value_in_space = flux;
-    } else {
-      const solver::SpaceFunction alpha = cond.alpha_in_space, u = wrap3(exact);
-      cond.value_in_space = [flux, alpha, u](const core::Vec3& x, const core::Vec3& n) { return flux(x, n) + alpha(x) * u(x); };
-    }
+    cond.value_in_space = condition_value<core::Vec3>(bc, exact, wrap3, flux);
     for (const std::string& name : bc.curve_names) {
       p.conditions.push_back(cond);
       p.condition_names.push_back(name);
@@ -99,19 +105,7 @@ solver::Problem make_problem(const Case& c) {
     cond.type = bc.type;
     cond.where = bc.where;
     if (bc.type == solver::BcType::Robin) cond.alpha = wrap(bc.alpha);
-    if (bc.value) {
-      const auto v = bc.value;
-      cond.value = [v](const core::Vec2& x, const core::Vec2&) { return (*v)(x.x(), x.y()); };
-    } else if (bc.type == solver::BcType::Dirichlet) {
-      cond.value = [exact](const core::Vec2& x, const core::Vec2&) { return (*exact)(x.x(), x.y()); };
-    } else if (bc.type == solver::BcType::Neumann) {
-      cond.value = flux;
-    } else {
-      const auto alpha = bc.alpha;
-      cond.value = [exact, alpha, flux](const core::Vec2& x, const core::Vec2& n) {
-        return flux(x, n) + (*alpha)(x.x(), x.y()) * (*exact)(x.x(), x.y());
-      };
-    }
+    cond.value = condition_value<core::Vec2>(bc, exact, wrap, flux);
     for (int curve : bc.curves) p.conditions[curve] = cond;
   }
   return p;
