@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
 #include <string>
 
 namespace mfp::adapt {
@@ -57,14 +58,43 @@ std::vector<double> defect_densities(const std::vector<core::Metric2>& metrics, 
 namespace {
 
 // The metric of unit determinant with the principal directions of m and its stretch,
-// bounded by max_anisotropy.
+// bounded by max_anisotropy. A fitted metric stretched so far that its determinant cancels
+// in the components' rounding (det <= 0, h1 not finite) takes the largest stretch.
 core::Metric2 shape_of(const core::Metric2& m, double max_anisotropy) {
   const core::Principal p = m.principal();
-  const double stretch = std::min(p.h1 / p.h2, max_anisotropy);
+  const double ratio = p.h1 / p.h2;
+  const double stretch = std::isfinite(ratio) ? std::min(ratio, max_anisotropy) : max_anisotropy;
   return core::Metric2::from_spacing(std::sqrt(stretch), 1.0 / std::sqrt(stretch), std::atan2(p.e1.y(), p.e1.x()));
 }
 
 }  // namespace
+
+core::Metric2 minimax_shape(const CubicForm& form, const core::Metric2& shape, double r) {
+  const core::Principal p = shape.principal();
+  const double s0 = p.h1 / p.h2;
+  if (!(s0 > 1.0 + 1e-9) || !(r > 0.0)) return shape;
+  auto worst = [&](double s) {
+    const double a = r * std::sqrt(s), b = r / std::sqrt(s);
+    double e = 0.0;
+    for (int k = 0; k < 72; ++k) {
+      const double phi = std::numbers::pi * k / 72;
+      e = std::max(e, form(a * std::cos(phi) * p.e1 + b * std::sin(phi) * p.e2));
+    }
+    return e;
+  };
+  constexpr int kSteps = 24;
+  double best_s = s0, best = worst(s0);
+  for (int k = 1; k <= kSteps; ++k) {
+    const double s = std::pow(s0, 1.0 - static_cast<double>(k) / kSteps);
+    const double e = worst(s);
+    if (e < best * (1.0 - 1e-9)) {
+      best = e;
+      best_s = s;
+    }
+  }
+  if (best_s == s0) return shape;
+  return core::Metric2::from_spacing(std::sqrt(best_s), 1.0 / std::sqrt(best_s), std::atan2(p.e1.y(), p.e1.x()));
+}
 
 NextMetrics next_metrics(const core::PointCloud& cloud, const std::vector<double>& values, const std::vector<double>& defect,
                          const AdaptOptions& o, double domain_area, double h_min, double h_max,
@@ -89,10 +119,11 @@ NextMetrics next_metrics(const core::PointCloud& cloud, const std::vector<double
   std::vector<std::vector<std::pair<int, double>>> edges;
   std::vector<std::vector<int>> neighbours(n);
   const bool needs_model = !by_defect || o.anisotropic;
+  std::vector<CubicForm> forms;
   if (needs_model) {
-    edges = o.metric_order_resolved() == 3
-                ? cubic_directional_errors(cloud, stencils, recover_cubic_forms(cloud, stencils, values), o.anisotropic)
-                : directional_errors(cloud, stencils, recover_hessians(cloud, stencils, values), o.anisotropic);
+    if (o.metric_order_resolved() == 3) forms = recover_cubic_forms(cloud, stencils, values);
+    edges = o.metric_order_resolved() == 3 ? cubic_directional_errors(cloud, stencils, forms, o.anisotropic)
+                                           : directional_errors(cloud, stencils, recover_hessians(cloud, stencils, values), o.anisotropic);
     for (std::size_t i = 0; i < n; ++i)
       for (const auto& [j, t] : edges[i]) neighbours[i].push_back(j);
   } else {
@@ -140,7 +171,14 @@ NextMetrics next_metrics(const core::PointCloud& cloud, const std::vector<double
   const double target = o.growth * static_cast<double>(n);
   if (by_defect) {
     const std::vector<double> density = defect_densities(now, defect, neighbours);
-    for (std::size_t i = 0; i < n; ++i) fitted[i] = shape_of(fitted[i], o.max_anisotropy).scaled(density[i]);
+    // With the third-derivative forms, each shape's stretch is the minimax one (minimax_shape).
+    const bool minimax = o.anisotropic && !forms.empty();
+#pragma omp parallel for schedule(dynamic, 256)
+    for (std::size_t i = 0; i < n; ++i) {
+      core::Metric2 shape = shape_of(fitted[i], o.max_anisotropy);
+      if (minimax) shape = minimax_shape(forms[i], shape, std::pow(now[i].det(), -0.25));
+      fitted[i] = shape.scaled(density[i]);
+    }
     out.metrics = lp_normalize(fitted, area, target, std::numeric_limits<double>::infinity(), 2);
   } else {
     out.metrics = lp_normalize(fitted, area, target, o.lp, o.metric_order_resolved());

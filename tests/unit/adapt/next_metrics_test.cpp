@@ -38,6 +38,43 @@ TEST(DefectDensities, EquidistributeTheLocalErrorOfTheDefect) {
   EXPECT_NEAR(defect_densities(c, d, nb)[2] / base, std::pow(std::sqrt(65.0 / 2.0), 2.0 / 3.0), 1e-12);
 }
 
+// The worst directional error of a shape: max over the directions of its unit circle scaled
+// to r (what minimax_shape minimises).
+double worst_error(const CubicForm& f, const core::Metric2& shape, double r) {
+  const core::Principal p = shape.principal();
+  double e = 0.0;
+  for (int k = 0; k < 720; ++k) {
+    const double phi = M_PI * k / 720;
+    e = std::max(e, f(r * (p.h1 * std::cos(phi) * p.e1 + p.h2 * std::sin(phi) * p.e2)));
+  }
+  return e;
+}
+
+TEST(MinimaxShape, KeepsTheStretchOfAStraightFrontAndBoundsACurvedOnes) {
+  // u = U(y + kappa x^2 / 2): T3 = U''' y^3 / 6 + kappa U'' x^2 y / 2 (x along the front).
+  CubicForm straight, curved;
+  straight.a[3] = curved.a[3] = 1.0;                                            // U''' / 6
+  curved.a[1] = 0.05;                                                           // kappa U'' / 2
+  const core::Metric2 stretched = core::Metric2::from_spacing(10.0, 0.1, 0.0);  // stretch 100 along x, det 1
+  const double r = 1.0;
+  // Straight: stretching along the front only shortens the edges across it; the fitted
+  // stretch stays.
+  const core::Principal ps = minimax_shape(straight, stretched, r).principal();
+  EXPECT_NEAR(ps.h1 / ps.h2, 100.0, 1e-6);
+  // Curved: the mixed term grows with the stretch; the minimax stretch is smaller, and its
+  // worst error is below both the fitted shape's and the isotropic one's.
+  const core::Metric2 m = minimax_shape(curved, stretched, r);
+  const core::Principal pc = m.principal();
+  EXPECT_GT(pc.h1 / pc.h2, 4.0);
+  EXPECT_LT(pc.h1 / pc.h2, 50.0);
+  EXPECT_NEAR(m.det(), 1.0, 1e-9);
+  EXPECT_NEAR(std::abs(pc.e1.x()), 1.0, 1e-9);  // along the same axis
+  EXPECT_LT(worst_error(curved, m, r), 0.6 * worst_error(curved, stretched, r));
+  EXPECT_LT(worst_error(curved, m, r), 0.2 * worst_error(curved, core::Metric2(), r));
+  // An isotropic shape stays isotropic.
+  EXPECT_NEAR(minimax_shape(curved, core::Metric2(), r).a(), 1.0, 1e-12);
+}
+
 TEST(NextMetrics, SizedByTheDefectRefineWhereItIsLargeAndAtMostByMaxRefinement) {
   const core::PointCloud c = grid(21);
   std::vector<double> d(c.size(), 1.0), u(c.size(), 0.0);

@@ -15,6 +15,7 @@
 //                 steps 5-6 repeat with a corrected scale until the count is within 10%.
 #pragma once
 
+#include "mfp/adapt/estimate.hpp"
 #include "mfp/adapt/metric_fit.hpp"
 #include "mfp/adapt/options.hpp"
 #include "mfp/core/metric.hpp"
@@ -43,6 +44,16 @@ std::vector<double> defect_densities(const core::PointCloud& cloud, const std::v
 // The same with the nodes' metrics given (each node's tangent-plane metric on a surface).
 std::vector<double> defect_densities(const std::vector<core::Metric2>& metrics, const std::vector<double>& defect,
                                      const std::vector<std::vector<int>>& neighbours);
+
+// The stretch of an anisotropic shape (a metric of unit determinant), between 1 and its own,
+// along its long axis, whose worst directional error max_phi E(d_phi) (E the third- and
+// fourth-order Taylor terms of the solution, d_phi the directions of the shape's unit
+// circle scaled to the node's spacing r) is the smallest: the shape that bounds the error of
+// quadratic interpolation in every direction for the area it covers. The least-squares fit
+// of the metric to the stencil edges' errors can leave one direction far above the others:
+// on a curved front u = U(n + kappa t^2 / 2) the mixed term kappa U'' t^2 n / 2 grows with
+// the stretch (docs/adapt.md, "Anisotropy on curved features").
+core::Metric2 minimax_shape(const CubicForm& form, const core::Metric2& shape, double r);
 
 // defect: f - L3 uh at every node (NaN where the PDE is not collocated).
 // domain_area: the area the normalisation spreads the points over (0: the sum of the
