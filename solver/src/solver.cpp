@@ -57,6 +57,7 @@ std::string SolveSummary::brief_report() const {
                 residual, iterations > 0 ? (", " + std::to_string(iterations) + " iterations").c_str() : "", times.total(),
                 ranks > 1 ? (" on " + std::to_string(ranks) + " processes").c_str() : "");
   std::string out = buf;
+  if (collocation_rows > 0) out += "; least squares over " + std::to_string(collocation_rows) + " rows";
   if (mean_fixed) {
     char mean[120];
     std::snprintf(mean, sizeof mean, "; u is defined up to a constant: its mean is fixed to %.6g", mean_value);
@@ -264,6 +265,21 @@ struct System {
   // The rows this process assembled (all of them in one process; the others are empty).
   detail::Partition part;
   NodeData data;  // the problem at the nodes, for a second assembly on the same cloud
+  // Least-squares collocation (SolverOptions::collocation): the overdetermined rows over the
+  // free unknowns (the Dirichlet values eliminated), each row of B from this system's rows
+  // (origin second = false) or, weighted, from the PDE rows of a second assembly on larger
+  // stencils; the normal matrix B^T B is what the linear solver factorises.
+  struct LeastSquares {
+    Eigen::SparseMatrix<double, Eigen::RowMajor> B;
+    std::vector<std::pair<bool, int>> origin;  // per row of B: (from the second assembly, its row)
+    double weight = 0.0;                       // of the second assembly's rows
+    Eigen::VectorXd second_scale, second_rhs;  // the second assembly's row scales and right-hand sides
+    Eigen::VectorXd fixed_part;                // per row of B: the eliminated Dirichlet values' part of its rhs
+    std::vector<int> unknown_of;               // free index -> unknown
+    Eigen::VectorXd fixed_value;               // per unknown: its Dirichlet value (0 when free)
+    Eigen::SparseMatrix<double> normal;        // B^T B, which the linear solver reads on every solve
+  };
+  std::optional<LeastSquares> ls;
 };
 
 // The assembly of the collocation system as steps on one working state: sample the problem
@@ -718,11 +734,112 @@ bool assemble(const core::PointCloud& cloud, const Problem& problem, const Solve
   return true;
 }
 
+// The weight of the second rows of least-squares collocation, and their stencils' size:
+// docs/solver.md, "Least-squares collocation".
+constexpr double kSecondRowWeight = 0.1;
+int second_stencil_size(int n) { return std::min(60, (4 * n + 2) / 3); }
+
+// Least-squares collocation: the second assembly (the same rules on stencils of 4/3 the
+// size) and the overdetermined rows B over the free unknowns. One process, no mean row.
+bool build_least_squares(const core::PointCloud& cloud, const Problem& problem, const SolverOptions& options, SolveSummary& s,
+                         System& sys) {
+  if (sys.part.size > 1) {
+    s.message = "least-squares collocation runs in one process (mpirun -np 1, or collocation: square)";
+    return false;
+  }
+  if (sys.data.mean_fixed) {
+    s.message = "least-squares collocation does not fix a mean (a surface without Dirichlet or Robin conditions); use collocation: square";
+    return false;
+  }
+  SolverOptions second = options;
+  second.stencil_size = second_stencil_size(options.stencil_size);
+  System sys2;
+  SolveSummary s2;
+  if (!assemble(cloud, problem, second, s2, sys2, true)) {
+    s.message = s2.message;
+    return false;
+  }
+  s.times.add("shape_functions", s2.times.total());
+  System::LeastSquares ls;
+  ls.weight = kSecondRowWeight;
+  ls.second_scale = sys2.scale;
+  ls.second_rhs = sys2.rhs;
+  const int n = sys.n_unknowns;
+  const Eigen::SparseMatrix<double, Eigen::RowMajor> A = sys.A, A2 = sys2.A;
+  std::vector<int> free_of(n, -1);
+  ls.fixed_value = Eigen::VectorXd::Zero(n);
+  for (int r = 0; r < n; ++r) {
+    if (sys.fixed[r]) {
+      ls.fixed_value(r) = sys.rhs(r) / A.coeff(r, r);
+    } else {
+      free_of[r] = static_cast<int>(ls.unknown_of.size());
+      ls.unknown_of.push_back(r);
+    }
+  }
+  std::vector<Eigen::Triplet<double>> t;
+  std::vector<double> fixed_part;
+  auto add = [&](const Eigen::SparseMatrix<double, Eigen::RowMajor>& M, int r, double w, bool from_second) {
+    const int k = static_cast<int>(ls.origin.size());
+    double f = 0.0;
+    for (Eigen::SparseMatrix<double, Eigen::RowMajor>::InnerIterator it(M, r); it; ++it) {
+      const int c = static_cast<int>(it.col());
+      if (free_of[c] >= 0) t.emplace_back(k, free_of[c], w * it.value());
+      else f += w * it.value() * ls.fixed_value(c);
+    }
+    ls.origin.emplace_back(from_second, r);
+    fixed_part.push_back(f);
+  };
+  for (int r = 0; r < n; ++r)
+    if (!sys.fixed[r]) add(A, r, 1.0, false);
+  // The second assembly's PDE rows (its condition rows repeat the first's).
+  for (int r = 0; r < sys.n_nodes; ++r)
+    if (!sys2.fixed[r] && !sys2.failed[r] && sys.data.bc[r] != NodeBc::Dirichlet) add(A2, r, ls.weight, true);
+  ls.B.resize(static_cast<Eigen::Index>(ls.origin.size()), static_cast<Eigen::Index>(ls.unknown_of.size()));
+  ls.B.setFromTriplets(t.begin(), t.end());
+  ls.fixed_part = Eigen::Map<Eigen::VectorXd>(fixed_part.data(), static_cast<Eigen::Index>(fixed_part.size()));
+  sys.ls = std::move(ls);
+  return true;
+}
+
+// The right-hand side of the normal equations, B^T c, for rows' data given in the scaling of
+// the first system's rows (datum(r) for its row r; the second assembly's rows take the same
+// datum of their node in their own scaling), less the eliminated Dirichlet part when `solve`.
+Eigen::VectorXd normal_rhs(const System& sys, const Eigen::VectorXd& first_rows, const Eigen::VectorXd& second_rows, bool with_fixed) {
+  const System::LeastSquares& ls = *sys.ls;
+  Eigen::VectorXd c(ls.B.rows());
+  for (Eigen::Index k = 0; k < c.size(); ++k) {
+    const auto& [second, r] = ls.origin[static_cast<std::size_t>(k)];
+    c(k) = second ? ls.weight * second_rows(r) : first_rows(r);
+    if (with_fixed) c(k) -= ls.fixed_part(k);
+  }
+  return ls.B.transpose() * c;
+}
+
+// Every unknown from the free ones (the Dirichlet values, or zeros for an error estimate).
+Eigen::VectorXd all_unknowns(const System& sys, const Eigen::VectorXd& free, bool with_fixed) {
+  const System::LeastSquares& ls = *sys.ls;
+  Eigen::VectorXd x = with_fixed ? ls.fixed_value : Eigen::VectorXd::Zero(ls.fixed_value.size());
+  for (std::size_t k = 0; k < ls.unknown_of.size(); ++k) x(ls.unknown_of[k]) = free(static_cast<Eigen::Index>(k));
+  return x;
+}
+
 // Assembles, factorises and solves; x holds every unknown (nodes, then ghosts).
 bool solve_system(const core::PointCloud& cloud, const Problem& problem, const SolverOptions& options, SolveSummary& s, System& sys,
                   std::unique_ptr<detail::LinearSolver>& linear, Eigen::VectorXd& x) {
   s.ranks = processes().size;
   if (!assemble(cloud, problem, options, s, sys, false)) return false;
+  if (options.collocation == Collocation::LeastSquares) {
+    if (!build_least_squares(cloud, problem, options, s, sys)) return false;
+    Eigen::SparseMatrix<double>& normal = sys.ls->normal;
+    normal = sys.ls->B.transpose() * sys.ls->B;
+    linear = detail::make_linear_solver(options, static_cast<std::size_t>(normal.rows()), 1);
+    if (!linear->factorize(normal, sys.part, options, s)) return false;
+    Eigen::VectorXd free;
+    if (!linear->solve(normal_rhs(sys, sys.rhs, sys.ls->second_rhs, true), free, s)) return false;
+    x = all_unknowns(sys, free, true);
+    s.collocation_rows = static_cast<std::size_t>(sys.ls->B.rows());
+    return true;
+  }
   linear = detail::make_linear_solver(options, static_cast<std::size_t>(sys.n_unknowns), sys.part.size);
   if (!linear->factorize(sys.A, sys.part, options, s)) return false;  // PETSc's releases sys.A
   return linear->solve(sys.rhs, x, s);
@@ -789,7 +906,19 @@ EstimatedSolution solve_and_estimate(const core::PointCloud& cloud, const Proble
       static_cast<std::size_t>(detail::sum_across(static_cast<long long>(std::count(sys3.failed.begin(), sys3.failed.end(), 1))));
   Eigen::VectorXd e;
   SolveSummary se;
-  if (!linear->solve(b, e, se)) {
+  if (sys.ls) {
+    // Least squares: the same normal equations, each node's defect as the datum of both its
+    // rows (in their own scalings; zero on the Dirichlet values).
+    Eigen::VectorXd second = Eigen::VectorXd::Zero(sys.n_nodes);
+    for (int r = 0; r < sys.n_nodes; ++r)
+      if (std::isfinite(out.defect[r])) second(r) = out.defect[r] * sys.ls->second_scale(r);
+    Eigen::VectorXd free;
+    if (!linear->solve(normal_rhs(sys, b, second, false), free, se)) {
+      out.message = "the defect-correction solve failed: " + se.message;
+      return out;
+    }
+    e = all_unknowns(sys, free, false);
+  } else if (!linear->solve(b, e, se)) {
     out.message = "the defect-correction solve failed: " + se.message;
     return out;
   }

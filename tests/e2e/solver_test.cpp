@@ -2,6 +2,7 @@
 // convection-dominated flow, stencils that respect cracks, bad problem input.
 #include "mfp/solver/solver.hpp"
 #include "mfp/io/case.hpp"
+#include "mfp/io/generate.hpp"
 #include "mfp/solver/stencil.hpp"
 #include "support.hpp"
 
@@ -142,6 +143,42 @@ TEST_P(Unresolved, ConvectionDominatedLayersDoNotOscillate) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Peclet, Unresolved, ::testing::Values(1e-2, 1e-3, 1e-4));
+
+std::string with_solver(std::string t, const std::string& solver_map);
+
+// Least-squares collocation (a second row per node on larger stencils, weight 0.1) keeps the
+// square scheme's accuracy where that is sound: second order on the unit square and with
+// Neumann holes (ghost nodes), errors within 2% of the square solve's.
+TEST(SolverLeastSquares, KeepsSecondOrderAndTheSquareSchemesErrors) {
+  for (const char* file : {"cases/solver/poisson-square.yaml", "cases/solver/poisson-holes.yaml"}) {
+    const std::string text = slurp(test::source_path(file));
+    std::vector<SolveRun> runs;
+    for (const char* h : {"h: 0.04", "h: 0.02", "h: 0.01"}) {
+      std::string t = text;
+      t.replace(t.find("h: 0.02"), 7, h);
+      const SolveRun square = run_text(t, "ls-square");
+      const auto section = t.find("\nsolver:\n");
+      runs.push_back(run_text(section != std::string::npos ? t.replace(section, 9, "\nsolver:\n  collocation: least_squares\n")
+                                                           : with_solver(t, "{collocation: least_squares}"),
+                              "ls"));
+      ASSERT_TRUE(runs.back().summary.converged) << file << ": " << runs.back().summary.message;
+      EXPECT_GT(runs.back().summary.collocation_rows, runs.back().nodes) << file;  // more rows than nodes
+      EXPECT_NEAR(runs.back().errors.max_abs, square.errors.max_abs, 0.02 * square.errors.max_abs) << file << " " << h;
+    }
+    EXPECT_GE(fitted_order(runs), 1.8) << file;
+  }
+}
+
+// A closed surface without reaction fixes its mean through a multiplier, which least squares
+// does not: the solve says so instead of solving something else.
+TEST(SolverLeastSquares, RefusesAClosedSurfaceWhoseMeanIsFixed) {
+  const std::string t = slurp(test::source_path("cases/surfaces/sphere.yaml")) + "solver: {collocation: least_squares}\n";
+  const auto dir = test::temp_dir("solver-ls-sphere");
+  const io::Case c = io::read_case(test::write_file(dir / "case.yaml", t));
+  const solver::Solution s = solver::solve(io::generate(c).result.cloud, io::make_problem(c), c.solver);
+  EXPECT_FALSE(s.summary.converged);
+  EXPECT_NE(s.summary.message.find("least-squares collocation does not fix a mean"), std::string::npos) << s.summary.message;
+}
 
 TEST(SolverLinear, IterativeSolverAgreesWithDirect) {
   std::string t = slurp(test::source_path("cases/solver/poisson-holes.yaml"));

@@ -485,6 +485,8 @@ nlohmann::json solve_summary_json(const solver::SolveSummary& s, const solver::E
   j["source"] = s.source == solver::SourceRule::Mean ? "mean" : "point";
   j["source_means"] = s.source_means;
   if (s.mean_fixed) j["mean_fixed"] = s.mean_value;
+  // Least-squares collocation only (the square scheme's files are unchanged).
+  if (s.collocation_rows > 0) j["collocation"] = {{"scheme", "least_squares"}, {"rows", s.collocation_rows}};
   j["linear_solver"] = {{"name", s.linear_solver}, {"nonzeros", s.nonzeros},   {"iterations", s.iterations},
                         {"residual", s.residual},  {"converged", s.converged}, {"message", s.message}};
   nlohmann::json times = nlohmann::json::object();

@@ -42,6 +42,8 @@ struct SolveSummary {
   // solution's when given, else 0; docs/surfaces.md).
   bool mean_fixed = false;
   double mean_value = 0.0;
+  // Least-squares collocation: the rows of the overdetermined system (0 with square collocation).
+  std::size_t collocation_rows = 0;
   // Linear solve.
   std::string linear_solver;
   std::size_t nonzeros = 0;
