@@ -50,6 +50,31 @@ SegmentIndex::SegmentIndex(std::vector<BoundarySegment> segments) : segments_(st
       if (count[r * nx_ + c + 1] > 0) occupied_.push_back(c);
     row_start_[r + 1] = static_cast<int>(occupied_.size());
   }
+  // The Chebyshev distance transform of the occupied cells: two chamfer passes with the
+  // eight neighbours are exact for this distance.
+  std::vector<int> d(static_cast<std::size_t>(nx_) * ny_);
+  for (std::size_t k = 0; k < d.size(); ++k) d[k] = count[k + 1] > 0 ? 0 : 255;
+  auto relax = [&](int r, int c, int dr, int dc) {
+    const int rr = r + dr, cc = c + dc;
+    if (rr < 0 || rr >= ny_ || cc < 0 || cc >= nx_) return;
+    int& here = d[static_cast<std::size_t>(r) * nx_ + c];
+    here = std::min(here, d[static_cast<std::size_t>(rr) * nx_ + cc] + 1);
+  };
+  for (int r = 0; r < ny_; ++r)
+    for (int c = 0; c < nx_; ++c) {
+      relax(r, c, -1, -1);
+      relax(r, c, -1, 0);
+      relax(r, c, -1, 1);
+      relax(r, c, 0, -1);
+    }
+  for (int r = ny_ - 1; r >= 0; --r)
+    for (int c = nx_ - 1; c >= 0; --c) {
+      relax(r, c, 1, 1);
+      relax(r, c, 1, 0);
+      relax(r, c, 1, -1);
+      relax(r, c, 0, 1);
+    }
+  clearance_.assign(d.begin(), d.end());
 }
 
 int SegmentIndex::column(double x) const {
@@ -128,6 +153,14 @@ void SegmentIndex::visit_ellipse(const Vec2& p, const Metric2& m, double radius,
 }
 
 int SegmentIndex::find_crossing(const Vec2& p, const Vec2& q, int p_node, int q_node) const {
+  if (segments_.empty()) return -1;
+  {
+    // visit_along visits the rows between p's and q's and the columns between theirs with
+    // one more on each side (and one for rounding in the row's span): all within this
+    // Chebyshev distance of p's cell.
+    const int reach = std::max(std::abs(column(p.x()) - column(q.x())) + 2, std::abs(row(p.y()) - row(q.y())));
+    if (reach < clearance_at(p)) return -1;
+  }
   bool hit = false;
   int found = -1;
   visit_along(p, q, [&](int i) {
@@ -152,6 +185,17 @@ int SegmentIndex::find_crossing(const Vec2& p, const Vec2& q, int p_node, int q_
 }
 
 double SegmentIndex::metric_distance(const Vec2& p, const Metric2& m, double radius) const {
+  if (segments_.empty()) return std::numeric_limits<double>::infinity();
+  {
+    // visit_ellipse visits the rows of the ellipse's box and its columns with one more on
+    // each side (and one for rounding in the row's span): all within this Chebyshev
+    // distance of p's cell.
+    const Vec2 half = m.ellipse_half_widths(radius);
+    const int reach =
+        std::max(std::max(std::abs(column(p.x() + half.x()) - column(p.x())), std::abs(column(p.x() - half.x()) - column(p.x()))) + 2,
+                 std::max(std::abs(row(p.y() + half.y()) - row(p.y())), std::abs(row(p.y() - half.y()) - row(p.y()))));
+    if (reach < clearance_at(p)) return std::numeric_limits<double>::infinity();
+  }
   double best = std::numeric_limits<double>::infinity();
   visit_ellipse(p, m, radius, [&](int i) {
     const BoundarySegment& s = segments_[i];

@@ -75,6 +75,11 @@ class SegmentIndex {
   // row_start_[r+1]). contains() walks these, not every cell left of the point.
   std::vector<int> row_start_;
   std::vector<int> occupied_;
+  // Per cell, the Chebyshev distance (in cells, at most 255) to the nearest cell that holds
+  // a segment: a query whose cells all lie closer to its first cell than that meets no
+  // segment and returns at once (most queries of a cloud's interior nodes).
+  std::vector<std::uint8_t> clearance_;
+  int clearance_at(const Vec2& p) const { return clearance_[static_cast<std::size_t>(row(p.y())) * nx_ + column(p.x())]; }
 };
 
 }  // namespace mfp::core
