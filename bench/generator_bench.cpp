@@ -25,6 +25,7 @@ class Graded final : public mfp::core::MetricField {
  public:
   explicit Graded(double c) : c_(c) {}
   Metric2 at(const Vec2& p) const override { return Metric2::isotropic(c_ * (0.5 + p.x())); }
+  bool thread_safe() const override { return true; }
 
  private:
   double c_;

@@ -14,5 +14,5 @@ add_library(mfp_generator
   src/surface_model.cpp)
 target_include_directories(mfp_generator PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                                          PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(mfp_generator PUBLIC mfp_core)
+target_link_libraries(mfp_generator PUBLIC mfp_core PRIVATE OpenMP::OpenMP_CXX)
 mfp_set_warnings(mfp_generator)

@@ -17,6 +17,7 @@ class ScaledField final : public core::MetricField {
  public:
   ScaledField(std::shared_ptr<const core::MetricField> base, double s) : base_(std::move(base)), s_(s) {}
   core::Metric2 at(const core::Vec2& p) const override { return base_->at(p).scaled(s_); }
+  bool thread_safe() const override { return base_->thread_safe(); }
 
  private:
   std::shared_ptr<const core::MetricField> base_;
@@ -27,6 +28,7 @@ class ScaledField3 final : public core::MetricField3 {
  public:
   ScaledField3(std::shared_ptr<const core::MetricField3> base, double s) : base_(std::move(base)), s_(s) {}
   core::Matrix3 at(const core::Vec3& x) const override { return s_ * base_->at(x); }
+  bool thread_safe() const override { return base_->thread_safe(); }
 
  private:
   std::shared_ptr<const core::MetricField3> base_;

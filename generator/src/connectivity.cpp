@@ -41,8 +41,12 @@ NodeQuality measure_quality(const core::PointCloud& cloud, const std::vector<cor
   core::PointIndex index(bounds.inflated(1e-9 * (1.0 + bounds.diagonal())));
   for (std::size_t i = 0; i < cloud.size(); ++i) index.insert(static_cast<int>(i), cloud.uv[i]);
   const core::SegmentIndex segments(boundary);
-  std::vector<double> lengths;
-  for (std::size_t i = 0; i < cloud.size(); ++i) {
+  // Each node's measure reads the cloud only: in parallel, the same numbers on any thread count.
+  const long n = static_cast<long>(cloud.size());
+#pragma omp parallel for schedule(dynamic, 1024)
+  for (long ii = 0; ii < n; ++ii) {
+    const auto i = static_cast<std::size_t>(ii);
+    thread_local std::vector<double> lengths;
     const core::Vec2& p = cloud.uv[i];
     const core::Metric2& m = cloud.metric[i];
     const int p_node = cloud.kind[i] == core::NodeKind::Interior ? -1 : static_cast<int>(i);

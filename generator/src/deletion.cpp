@@ -5,6 +5,8 @@
 // Reading: "closer than 0.5" uses the pair distance (mean of l(M_p) and l(M_q)), the same
 // measure as every other proximity test of the generator, so the result does not depend on
 // which of the two nodes is asked.
+// Reading: the close nodes of a chunk of nodes are found in parallel, then deleted in order
+// (phases.hpp, look_then_act): the same deletions as one thread in id order.
 #include "phases.hpp"
 
 #include <algorithm>
@@ -13,23 +15,34 @@ namespace mfp::generator::detail {
 
 std::size_t delete_close_nodes(WorkCloud& cloud, double min_distance) {
   std::size_t deleted = 0;
-  std::vector<int> close;
-  const int n = static_cast<int>(cloud.size());
-  for (int p = 0; p < n; ++p) {
-    if (!cloud.alive(p)) continue;
-    const Vec2& pp = cloud.pos(p);
-    const Metric2& mp = cloud.metric(p);
-    close.clear();
-    cloud.for_each_in_ellipse(pp, mp, 1.0, p, [&](int q) {
-      if (cloud.interior(q) && pair_distance(pp, mp, cloud.pos(q), cloud.metric(q)) < min_distance) close.push_back(q);
-    });
-    std::sort(close.begin(), close.end());
-    for (int q : close)
-      if (cloud.alive(q) && cloud.visible(p, q)) {
-        cloud.remove(q);
-        ++deleted;
-      }
-  }
+  // Deletion only removes nodes and moves none: the close nodes of p found when its chunk
+  // began hold those of the sequential order, and the alive test drops the ones removed
+  // since; visibility does not change. The look reads no metric field, so it runs in
+  // parallel whatever the field.
+  std::vector<std::vector<int>> close(kLookChunk);
+  look_then_act(
+      cloud.size(), true,
+      [&](std::size_t k, std::size_t slot) {
+        const int p = static_cast<int>(k);
+        std::vector<int>& mine = close[slot];
+        mine.clear();
+        if (!cloud.alive(p)) return;
+        const Vec2& pp = cloud.pos(p);
+        const Metric2& mp = cloud.metric(p);
+        cloud.for_each_in_ellipse(pp, mp, 1.0, p, [&](int q) {
+          if (cloud.interior(q) && pair_distance(pp, mp, cloud.pos(q), cloud.metric(q)) < min_distance && cloud.visible(p, q))
+            mine.push_back(q);
+        });
+        std::sort(mine.begin(), mine.end());
+      },
+      [&](std::size_t k, std::size_t slot) {
+        if (!cloud.alive(static_cast<int>(k))) return;
+        for (int q : close[slot])
+          if (cloud.alive(q)) {
+            cloud.remove(q);
+            ++deleted;
+          }
+      });
   return deleted;
 }
 

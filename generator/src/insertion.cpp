@@ -12,7 +12,12 @@
 // made by the pass before, so running on costs about as much as the nodes it inserts.
 // Reading: the distance to existing nodes is the pair distance (see deletion.cpp), and a
 // candidate must also keep metric distance 0.5 from the boundary, the rule of offsetting.
+// Reading: the candidates of a chunk of nodes are tested in parallel against the cloud as
+// the chunk found it, then accepted in order (phases.hpp, look_then_act): the same nodes as
+// one thread visiting them in order.
 #include "phases.hpp"
+
+#include <array>
 
 namespace mfp::generator::detail {
 
@@ -22,22 +27,41 @@ std::size_t insert_nodes(WorkCloud& cloud, double min_distance, double stop_frac
     if (cloud.interior(id) && cloud.alive(id)) visit.push_back(id);
   std::size_t inserted = 0;
   passes = 0;
+  // The four candidates of a node and whether each passed its tests when its chunk began.
+  struct Candidate {
+    Vec2 q;
+    Metric2 m;
+    bool passed = false;
+  };
+  std::vector<std::array<Candidate, 4>> look(kLookChunk);
+  const bool parallel = cloud.field().thread_safe();
   while (!visit.empty() && static_cast<int>(passes) < max_passes) {
     ++passes;
     created.clear();
-    for (int p : visit) {
-      if (!cloud.alive(p)) continue;
-      const Vec2 pp = cloud.pos(p);
-      const core::Principal pr = cloud.metric(p).principal();
-      const Vec2 candidates[4] = {pp - pr.h2 * pr.e2, pp + pr.h1 * pr.e1, pp + pr.h2 * pr.e2, pp - pr.h1 * pr.e1};
-      for (const Vec2& q : candidates) {
-        // Cheapest rejection first: in a filled region the node test fails at once.
-        const Metric2 mq = cloud.field().at(q);
-        if (!cloud.clear_of_nodes(q, mq, min_distance)) continue;
-        if (!cloud.can_reach(p, q) || !cloud.clear_of_boundary(q, mq, 0.5)) continue;
-        created.push_back(cloud.add(q, mq));
-      }
-    }
+    // Insertion only adds nodes and the boundary does not change: a candidate that failed
+    // when the chunk began fails in the sequential order too, and one that passed still
+    // passes the boundary tests, so only its distance to the nodes is asked again.
+    look_then_act(
+        visit.size(), parallel,
+        [&](std::size_t k, std::size_t slot) {
+          const int p = visit[k];
+          for (Candidate& c : look[slot]) c.passed = false;
+          if (!cloud.alive(p)) return;
+          const Vec2 pp = cloud.pos(p);
+          const core::Principal pr = cloud.metric(p).principal();
+          const Vec2 candidates[4] = {pp - pr.h2 * pr.e2, pp + pr.h1 * pr.e1, pp + pr.h2 * pr.e2, pp - pr.h1 * pr.e1};
+          for (int j = 0; j < 4; ++j) {
+            Candidate& c = look[slot][static_cast<std::size_t>(j)];
+            c.q = candidates[j];
+            c.m = cloud.field().at(c.q);
+            // Cheapest rejection first: in a filled region the node test fails at once.
+            c.passed = cloud.clear_of_nodes(c.q, c.m, min_distance) && cloud.can_reach(p, c.q) && cloud.clear_of_boundary(c.q, c.m, 0.5);
+          }
+        },
+        [&](std::size_t, std::size_t slot) {
+          for (const Candidate& c : look[slot])
+            if (c.passed && cloud.clear_of_nodes(c.q, c.m, min_distance)) created.push_back(cloud.add(c.q, c.m));
+        });
     inserted += created.size();
     const double existing = static_cast<double>(cloud.alive_interior() + cloud.boundary_count());
     if (created.empty() || static_cast<double>(created.size()) < stop_fraction * existing) break;

@@ -4,11 +4,35 @@
 #include "mfp/generator/generator.hpp"
 #include "work_cloud.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <vector>
 
 namespace mfp::generator::detail {
+
+// The parallel pattern of the phases that add or remove nodes: the items [0, n) in chunks
+// of a fixed size; for each chunk, look(k) for every item (in parallel when `parallel`; it
+// may only read the cloud), then act(k) in order (it may change the cloud). A phase keeps
+// the result of its sequential version exactly when look's answers stay valid for act,
+// which re-checks what nodes changed since the chunk began could have changed (see
+// insertion.cpp and deletion.cpp). look's second argument is the item's place in its
+// chunk (below kLookChunk), for scratch space. The chunk size does not depend on the thread count, so
+// neither does the result.
+inline constexpr std::size_t kLookChunk = 8192;
+template <class Look, class Act>
+void look_then_act(std::size_t n, bool parallel, Look&& look, Act&& act) {
+  constexpr std::size_t kChunk = kLookChunk;
+  for (std::size_t begin = 0; begin < n; begin += kChunk) {
+    const std::size_t end = std::min(n, begin + kChunk);
+    const long b = static_cast<long>(begin), e = static_cast<long>(end);
+#if defined(_OPENMP)
+#pragma omp parallel for schedule(dynamic, 64) if (parallel)
+#endif
+    for (long k = b; k < e; ++k) look(static_cast<std::size_t>(k), static_cast<std::size_t>(k - b));
+    for (std::size_t k = begin; k < end; ++k) act(k, k - begin);
+  }
+}
 
 // Metric boundary offsetting (offsetting.cpp). Returns the number of nodes created.
 std::size_t offset_boundary(WorkCloud& cloud, const std::vector<std::vector<int>>& loops, int stop_after, double min_distance);

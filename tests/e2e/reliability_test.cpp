@@ -9,6 +9,7 @@
 
 #include <fcntl.h>
 #include <spawn.h>
+#include <algorithm>
 #include <chrono>
 #include <csignal>
 #include <map>
@@ -56,6 +57,37 @@ TEST(Reliability, AdaptWritesTheSameBytesOnEveryRunAndThreadCount) {
   ASSERT_EQ(rows.size(), 4u);
   for (const auto& row : rows)
     for (std::size_t c = 8; c <= 12; ++c) EXPECT_EQ(row[c], "") << "column " << c;
+}
+
+// The generator's parallel phases (insertion, deletion, quality) test in parallel and act in
+// order: the cloud is the same bytes on one and two threads, with a metric given by an
+// expression (a parser per thread) and with the paper's refinement sequence (a background
+// mesh), on clouds of several chunks of the parallel phases (kLookChunk = 8192 nodes).
+TEST(Reliability, GenerateWritesTheSameCloudOnOneAndTwoThreads) {
+  const auto dir = test::temp_dir("rel-generate-threads");
+  const char* kCase = R"yaml(name: threads
+geometry:
+  curves:
+    - {id: outer, type: polyline, points: [[0,0],[1,0],[1,1],[0,1]], closed: true}
+    - {id: hole, type: circle, center: [0.6, 0.45], radius: 0.15}
+  loops:
+    - [outer]
+    - [hole]
+metric:
+  spacing: {h1: "0.006 + 0.02 * abs(x - 0.3)", h2: "0.002 + 0.006 * abs(x - 0.3)", angle: "0.4 + y"}
+)yaml";
+  for (const char* variant : {"expression", "refined"}) {
+    std::string text = kCase;
+    if (std::string(variant) == "refined") text += "generator:\n  refinements: 2\n";
+    const std::string path = test::write_file(dir / (std::string(variant) + ".yaml"), text);
+    for (const char* threads : {"1", "2"}) {
+      const auto r = run_mfp(std::string("-j ") + threads + " generate " + path + " -o " + (dir / variant / threads).string(), dir);
+      ASSERT_EQ(r.code, 0) << r.err;
+    }
+    const std::string one = slurp(dir / variant / "1" / "cloud.csv");
+    EXPECT_GT(std::count(one.begin(), one.end(), '\n'), 20000) << variant << ": the cloud spans several chunks";
+    EXPECT_TRUE(one == slurp(dir / variant / "2" / "cloud.csv")) << variant;
+  }
 }
 
 // Starts mfp with the arguments, output to files in dir; returns the process id.

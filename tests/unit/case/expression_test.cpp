@@ -4,6 +4,8 @@
 
 #include <cmath>
 #include <numbers>
+#include <thread>
+#include <vector>
 
 namespace mfp::io {
 namespace {
@@ -15,6 +17,25 @@ TEST(Expression, EvaluatesWithXYAndPi) {
   EXPECT_NEAR(e(0.5, 0.5), 2 * std::numbers::pi * std::numbers::pi, 1e-12);
   EXPECT_FALSE(e.is_constant());
   EXPECT_TRUE(Expression("0.02", {"x", "y"}, kRef).is_constant());
+}
+
+// The generator evaluates metric expressions from several threads at once: each thread gets
+// its own parser, so the values are those of one thread (a shared parser's bound variables
+// would be overwritten between threads and give values at other points).
+TEST(Expression, GivesTheSameValuesFromSeveralThreadsAtOnce) {
+  const Expression e("0.01 + 0.05*sqrt((x-0.3)^2 + y^2) + 0.001*sin(40*x*y)", {"x", "y"}, kRef);
+  constexpr int kPoints = 20000;
+  auto point = [](int k) { return std::pair<double, double>{std::fmod(0.37 * k, 1.0), std::fmod(0.61 * k, 1.0)}; };
+  std::vector<double> want(kPoints);
+  for (int k = 0; k < kPoints; ++k) want[static_cast<std::size_t>(k)] = e(point(k).first, point(k).second);
+  std::vector<std::vector<double>> got(4, std::vector<double>(kPoints));
+  std::vector<std::thread> threads;
+  for (int t = 0; t < 4; ++t)
+    threads.emplace_back([&, t] {
+      for (int k = 0; k < kPoints; ++k) got[static_cast<std::size_t>(t)][static_cast<std::size_t>(k)] = e(point(k).first, point(k).second);
+    });
+  for (auto& th : threads) th.join();
+  for (int t = 0; t < 4; ++t) EXPECT_EQ(got[static_cast<std::size_t>(t)], want) << "thread " << t;
 }
 
 TEST(Expression, UnknownVariableIsAnError) {

@@ -19,12 +19,17 @@ class MetricField {
  public:
   virtual ~MetricField() = default;
   virtual Metric2 at(const Vec2& uv) const = 0;
+  // True when at() may be called from several threads at once. The generator's parallel
+  // phases run on one thread for a field that says false (the default, so that a user's
+  // own field need not be thread-safe); its output is the same either way.
+  virtual bool thread_safe() const { return false; }
 };
 
 class UniformMetricField final : public MetricField {
  public:
   explicit UniformMetricField(const Metric2& m) : m_(m) {}
   Metric2 at(const Vec2&) const override { return m_; }
+  bool thread_safe() const override { return true; }
 
  private:
   Metric2 m_;
@@ -39,6 +44,7 @@ class BackgroundMesh final : public MetricField {
   BackgroundMesh& operator=(const BackgroundMesh&) = delete;
 
   Metric2 at(const Vec2& uv) const override;
+  bool thread_safe() const override { return true; }
   // Index of the background node nearest to uv (deterministic for a given mesh).
   std::size_t nearest(const Vec2& uv) const;
   // The k nearest background nodes, nearest first.
@@ -63,6 +69,7 @@ class SmoothBackgroundMesh final : public MetricField {
  public:
   SmoothBackgroundMesh(std::vector<Vec2> points, std::vector<Metric2> metrics, std::size_t k = 6);
   Metric2 at(const Vec2& uv) const override;
+  bool thread_safe() const override { return true; }
 
  private:
   BackgroundMesh mesh_;
@@ -81,6 +88,7 @@ class TriangleMetricField final : public MetricField {
   TriangleMetricField(const TriangleMetricField&) = delete;
   TriangleMetricField& operator=(const TriangleMetricField&) = delete;
   Metric2 at(const Vec2& uv) const override;
+  bool thread_safe() const override { return true; }
 
  private:
   std::vector<Vec2> vertices_;
@@ -102,12 +110,15 @@ class MetricField3 {
  public:
   virtual ~MetricField3() = default;
   virtual Matrix3 at(const Vec3& x) const = 0;
+  // As MetricField::thread_safe().
+  virtual bool thread_safe() const { return false; }
 };
 
 class UniformMetricField3 final : public MetricField3 {
  public:
   explicit UniformMetricField3(const Matrix3& m) : m_(m) {}
   Matrix3 at(const Vec3&) const override { return m_; }
+  bool thread_safe() const override { return true; }
 
  private:
   Matrix3 m_;
@@ -121,6 +132,7 @@ class BackgroundMesh3 final : public MetricField3 {
   BackgroundMesh3(const BackgroundMesh3&) = delete;
   BackgroundMesh3& operator=(const BackgroundMesh3&) = delete;
   Matrix3 at(const Vec3& x) const override;
+  bool thread_safe() const override { return true; }
   std::size_t nearest(const Vec3& x) const;
   // The k nearest nodes (fewer when the mesh has fewer), nearest first, with squared distances.
   void nearest_k(const Vec3& x, std::size_t k, std::vector<std::size_t>& index, std::vector<double>& dist2) const;
@@ -139,6 +151,7 @@ class SmoothBackgroundMesh3 final : public MetricField3 {
  public:
   SmoothBackgroundMesh3(std::vector<Vec3> points, std::vector<Matrix3> metrics, std::size_t k = 6);
   Matrix3 at(const Vec3& x) const override;
+  bool thread_safe() const override { return true; }
 
  private:
   BackgroundMesh3 mesh_;

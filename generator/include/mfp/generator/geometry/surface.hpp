@@ -181,6 +181,8 @@ class SurfaceMetricField final : public core::MetricField {
   SurfaceMetricField(std::shared_ptr<const Surface> surface, std::shared_ptr<const core::MetricField3> field)
       : surface_(std::move(surface)), field_(std::move(field)) {}
   core::Metric2 at(const Vec2& uv) const override;
+  // Surfaces evaluate without shared state; the 3D field decides.
+  bool thread_safe() const override { return field_->thread_safe(); }
 
  private:
   std::shared_ptr<const Surface> surface_;

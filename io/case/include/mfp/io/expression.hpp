@@ -1,7 +1,7 @@
 // Expressions of the case files (muparser syntax) in the variables x, y (and z where a
 // caller allows it), with the constant pi. Compilation errors (syntax, unknown variables)
 // and non-finite values are InputErrors naming the key and, for values, the point.
-// An Expression is not thread-safe: muparser evaluates through bound variables.
+// An Expression may be evaluated from several threads at once (a parser per thread).
 #pragma once
 
 #include "mfp/core/error.hpp"

@@ -20,6 +20,7 @@ class AnalyticMetricField final : public core::MetricField {
   static std::unique_ptr<AnalyticMetricField> spacing(Expression h1, Expression h2, Expression angle);
   static std::unique_ptr<AnalyticMetricField> tensor(Expression m11, Expression m12, Expression m22);
   core::Metric2 at(const core::Vec2& uv) const override;
+  bool thread_safe() const override { return true; }  // Expressions are
 
  private:
   enum class Form { Isotropic, Spacing, Tensor };
@@ -36,6 +37,7 @@ class AnalyticMetricField3 final : public core::MetricField3 {
   static std::unique_ptr<AnalyticMetricField3> isotropic(Expression h);
   static std::unique_ptr<AnalyticMetricField3> tensor(std::vector<Expression> components);
   core::Matrix3 at(const core::Vec3& x) const override;
+  bool thread_safe() const override { return true; }
 
  private:
   explicit AnalyticMetricField3(std::vector<Expression> e) : e_(std::move(e)) {}
