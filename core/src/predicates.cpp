@@ -65,8 +65,13 @@ int orient2d_exact(const Vec2& a, const Vec2& b, const Vec2& c) {
 }  // namespace
 
 int orient2d(const Vec2& a, const Vec2& b, const Vec2& c) {
-  const double detleft = (a.x() - c.x()) * (b.y() - c.y());
-  const double detright = (a.y() - c.y()) * (b.x() - c.x());
+  const double ax = a.x() - c.x(), by = b.y() - c.y(), ay = a.y() - c.y(), bx = b.x() - c.x();
+  // A difference of two doubles is zero only when they are equal, so with a zero factor in
+  // each product the determinant is exactly zero: the common case of points on one
+  // horizontal or vertical edge, which would otherwise take the exact path below.
+  if ((ax == 0.0 || by == 0.0) && (ay == 0.0 || bx == 0.0)) return 0;
+  const double detleft = ax * by;
+  const double detright = ay * bx;
   const double det = detleft - detright;
   const double bound = kOrientBound * (std::abs(detleft) + std::abs(detright));
   if (det > bound) return 1;

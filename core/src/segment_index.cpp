@@ -163,6 +163,10 @@ int SegmentIndex::find_crossing(const Vec2& p, const Vec2& q, int p_node, int q_
   }
   bool hit = false;
   int found = -1;
+  // Segments whose boxes miss [p, q]'s (closed boxes) cannot meet it: a cheap exact test
+  // before the four orientations.
+  const double lo_x = std::min(p.x(), q.x()), hi_x = std::max(p.x(), q.x());
+  const double lo_y = std::min(p.y(), q.y()), hi_y = std::max(p.y(), q.y());
   visit_along(p, q, [&](int i) {
     const BoundarySegment& s = segments_[i];
     const bool at_p = p_node >= 0 && (s.node0 == p_node || s.node1 == p_node);
@@ -175,6 +179,9 @@ int SegmentIndex::find_crossing(const Vec2& p, const Vec2& q, int p_node, int q_
       const Vec2& other = at_p ? q : p;
       const Vec2& far = (s.node0 == (at_p ? p_node : q_node)) ? s.p1 : s.p0;
       hit = segments_intersect_beyond_common_end(common, other, far);
+    } else if (std::max(s.p0.x(), s.p1.x()) < lo_x || std::min(s.p0.x(), s.p1.x()) > hi_x || std::max(s.p0.y(), s.p1.y()) < lo_y ||
+               std::min(s.p0.y(), s.p1.y()) > hi_y) {
+      hit = false;
     } else {
       hit = segments_intersect(p, q, s.p0, s.p1);
     }

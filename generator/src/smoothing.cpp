@@ -7,6 +7,7 @@
 // >= 0.5 from the boundary and pair distance >= 0.5 from every node), and a move shorter
 // than 1e-3 metric units is not made. Sweeps visit nodes in
 // id order and move them at once (Gauss-Seidel), so the result is deterministic.
+#include "mfp/generator/connectivity.hpp"
 #include "phases.hpp"
 
 namespace mfp::generator::detail {
@@ -14,6 +15,7 @@ namespace mfp::generator::detail {
 std::size_t smooth_points(WorkCloud& cloud, double r, int sweeps, double min_distance) {
   std::size_t moves = 0;
   std::vector<int> neighbours;
+  std::vector<double> lengths;
   const int n = static_cast<int>(cloud.size());
   for (int sweep = 0; sweep < sweeps; ++sweep) {
     std::size_t sweep_moves = 0;
@@ -36,7 +38,11 @@ std::size_t smooth_points(WorkCloud& cloud, double r, int sweeps, double min_dis
       if (mp.distance(pp, target) < 1e-3 || !cloud.can_reach(p, target)) continue;
       const Metric2 mt = cloud.field().at(target);
       if (!cloud.clear_of_boundary(target, mt, 0.5) || !cloud.clear_of_nodes(target, mt, min_distance, p)) continue;
-      const double before = local_quality(cloud, pp, mp, r, p).alpha;
+      // alpha(r, p) where p stands: its neighbours above are exactly the nodes that
+      // local_quality would find (the same query, the same visibility test, in the same order).
+      lengths.clear();
+      for (int q : neighbours) lengths.push_back(mp.distance(pp, cloud.pos(q)));
+      const double before = alpha_from_lengths(lengths);
       const double after = local_quality(cloud, target, mt, r, p).alpha;
       if (after > before) {
         cloud.move(p, target, mt);
