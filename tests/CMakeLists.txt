@@ -21,7 +21,7 @@ mfp_test(core_test LINKS mfp_core SOURCES
   unit/core/background_mesh_test.cpp
   unit/core/medit_test.cpp)
 
-mfp_test(generator_test LINKS mfp_generator SOURCES
+mfp_test(generator_test LINKS mfp_generator OpenMP::OpenMP_CXX SOURCES
   unit/generator/nurbs_curve_test.cpp
   unit/generator/domain_test.cpp
   unit/generator/boundary_test.cpp

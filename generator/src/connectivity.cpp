@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace mfp::generator {
 
@@ -35,6 +36,7 @@ NodeQuality measure_quality(const core::PointCloud& cloud, const std::vector<cor
   out.r = r;
   out.alpha.assign(cloud.size(), 0.01);
   out.nc.assign(cloud.size(), 0);
+  out.nearest.assign(cloud.size(), std::numeric_limits<double>::infinity());
   if (cloud.size() == 0) return out;
   core::Box2 bounds;
   for (const auto& p : cloud.uv) bounds.extend(p);
@@ -51,13 +53,18 @@ NodeQuality measure_quality(const core::PointCloud& cloud, const std::vector<cor
     const core::Metric2& m = cloud.metric[i];
     const int p_node = cloud.kind[i] == core::NodeKind::Interior ? -1 : static_cast<int>(i);
     lengths.clear();
+    double nearest = std::numeric_limits<double>::infinity();
     index.query_ellipse(p, m, r, [&](int j, const core::Vec2& q) {
       if (j == static_cast<int>(i)) return;
       const double l = m.distance(p, q);
       if (l > r) return;
       const int q_node = cloud.kind[j] == core::NodeKind::Interior ? -1 : j;
-      if (!segments.crosses(p, q, p_node, q_node)) lengths.push_back(l);
+      if (!segments.crosses(p, q, p_node, q_node)) {
+        lengths.push_back(l);
+        nearest = std::min(nearest, 0.5 * (l + cloud.metric[static_cast<std::size_t>(j)].distance(p, q)));
+      }
     });
+    out.nearest[i] = nearest;
     out.alpha[i] = alpha_from_lengths(lengths);
     out.nc[i] = static_cast<int>(lengths.size());
   }
@@ -82,6 +89,26 @@ QualityStats summarize_quality(const core::PointCloud& cloud, const NodeQuality&
     if (static_cast<std::size_t>(nc) >= s.nc_histogram.size()) s.nc_histogram.resize(nc + 1, 0);
     ++s.nc_histogram[nc];
     ++s.alpha_histogram[std::min<std::size_t>(9, static_cast<std::size_t>(a * 10.0))];
+  }
+  if (quality.nearest.size() == cloud.size()) {
+    std::vector<double> interior;
+    double closest = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < cloud.size(); ++i) {
+      const double d = quality.nearest[i];
+      if (!std::isfinite(d) || cloud.kind[i] != core::NodeKind::Interior) continue;
+      closest = std::min(closest, d);
+      interior.push_back(d);
+    }
+    if (std::isfinite(closest)) s.closest_pair = closest;
+    if (!interior.empty()) {
+      double sum = 0.0;
+      for (double d : interior) sum += d;
+      s.nearest_mean = sum / static_cast<double>(interior.size());
+      // The 1st percentile: the value at rank floor(0.01 (n - 1)) of the sorted distances.
+      const auto k = static_cast<std::ptrdiff_t>(0.01 * static_cast<double>(interior.size() - 1));
+      std::nth_element(interior.begin(), interior.begin() + k, interior.end());
+      s.nearest_p01 = interior[static_cast<std::size_t>(k)];
+    }
   }
   if (s.interior > 0) {
     const double n = static_cast<double>(s.interior);

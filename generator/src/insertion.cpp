@@ -53,9 +53,11 @@ std::size_t insert_nodes(WorkCloud& cloud, double min_distance, double stop_frac
           for (int j = 0; j < 4; ++j) {
             Candidate& c = look[slot][static_cast<std::size_t>(j)];
             c.q = candidates[j];
+            // A candidate across the boundary is refused before the metric is asked there:
+            // a metric need only be defined on the domain (h = sqrt(x) on x >= 0).
+            if (!cloud.can_reach(p, c.q)) continue;
             c.m = cloud.field().at(c.q);
-            // Cheapest rejection first: in a filled region the node test fails at once.
-            c.passed = cloud.clear_of_nodes(c.q, c.m, min_distance) && cloud.can_reach(p, c.q) && cloud.clear_of_boundary(c.q, c.m, 0.5);
+            c.passed = cloud.clear_of_nodes(c.q, c.m, min_distance) && cloud.clear_of_boundary(c.q, c.m, 0.5);
           }
         },
         [&](std::size_t, std::size_t slot) {

@@ -330,6 +330,7 @@ GeneratedModel generate_model(const SurfaceModel& model, std::shared_ptr<const c
     core::Matrix3 metric3;
     double alpha;
     int nc;
+    double nearest;
   };
   std::vector<GlobalNode> nodes;
   std::vector<std::string> curve_names;
@@ -438,6 +439,7 @@ GeneratedModel generate_model(const SurfaceModel& model, std::shared_ptr<const c
       n.metric3 = metric->at(x);
       n.alpha = r.quality.alpha[i];
       n.nc = r.quality.nc[i];
+      n.nearest = r.quality.nearest[i];
       global[i] = static_cast<int>(nodes.size());
       if (shareable) registry.add(x, global[i]);
       nodes.push_back(n);
@@ -478,6 +480,7 @@ GeneratedModel generate_model(const SurfaceModel& model, std::shared_ptr<const c
     cloud.metric3.push_back(n.metric3);
     out.quality.alpha.push_back(n.alpha);
     out.quality.nc.push_back(n.nc);
+    out.quality.nearest.push_back(n.nearest);
   }
   for (const std::string& name : cloud.curve_names) {
     const auto it = edge_uses.find(name);

@@ -9,6 +9,7 @@
 #include "support.hpp"
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <set>
 
@@ -77,6 +78,35 @@ TEST(Cli, GenerateWritesTheDocumentedFiles) {
   EXPECT_GT(rows, 300u);
   // Nothing temporary is left behind.
   for (const auto& e : std::filesystem::directory_iterator(dir / "out")) EXPECT_NE(e.path().extension(), ".tmp") << e.path();
+  // The separation in metric units: deletion keeps interior pairs at >= 0.5.
+  const auto summary = nlohmann::json::parse(slurp(dir / "out" / "summary.json"));
+  const double closest = summary.at("quality").at("closest_pair").get<double>();
+  const double mean = summary.at("quality").at("nearest_mean").get<double>();
+  EXPECT_GT(closest, 0.4);
+  EXPECT_LE(closest, summary.at("quality").at("nearest_p01").get<double>());
+  EXPECT_GT(mean, 0.8);
+  EXPECT_LT(mean, 1.1);
+}
+
+// A metric need only be defined on the domain: h = 0.02 + 0.05 sqrt(x) on the unit square
+// is not finite left of it, where insertion's candidates next to x = 0 fall (they are refused
+// there before the metric is asked; this used to stop with "not finite at (-0.0028, ...)").
+TEST(Cli, AMetricDefinedOnTheDomainOnlyGenerates) {
+  const auto dir = test::temp_dir("cli-sqrt-metric");
+  const std::string path = test::write_file(dir / "sqrt.yaml", R"(name: sqrtx
+geometry:
+  curves:
+    - {id: outer, type: polyline, points: [[0,0],[1,0],[1,1],[0,1]], closed: true}
+  loops:
+    - [outer]
+metric:
+  h: 0.02 + 0.05*sqrt(x)
+)");
+  for (const char* threads : {"1", "2"}) {
+    const CliRun r = run_mfp(std::string("-j ") + threads + " generate " + path + " -o " + (dir / threads).string(), dir);
+    ASSERT_EQ(r.code, 0) << r.err;
+  }
+  EXPECT_TRUE(slurp(dir / "1" / "cloud.csv") == slurp(dir / "2" / "cloud.csv"));
 }
 
 TEST(Cli, CheckPrintsTheEstimate) {

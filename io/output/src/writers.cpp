@@ -402,6 +402,11 @@ nlohmann::json quality_json(const generator::QualityStats& s) {
   j["fraction_alpha_ge_0.6"] = s.fraction_alpha_06;
   j["nc_histogram"] = s.nc_histogram;
   j["alpha_histogram_bins_0.1"] = s.alpha_histogram;
+  // Separation in metric units (docs/generator.md): null when not measured.
+  auto number_or_null = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); };
+  j["closest_pair"] = number_or_null(s.closest_pair);
+  j["nearest_mean"] = number_or_null(s.nearest_mean);
+  j["nearest_p01"] = number_or_null(s.nearest_p01);
   return j;
 }
 }  // namespace

@@ -38,6 +38,28 @@ TEST(Connectivity, HexagonalLatticeHasSix) {
   EXPECT_GT(s.fraction_nc_2_6, 0.99);
 }
 
+// Separation: on a square lattice in its own metric every node's nearest neighbour is at 1;
+// moving one node 0.3 spacings towards its right neighbour makes that pair the closest, at
+// 0.7, and leaves the mean and the 1st percentile of the other nodes as they were.
+TEST(Connectivity, SeparationIsThePairDistanceToTheNearestNode) {
+  core::PointCloud c = lattice(false, 0.1, 12);
+  NodeQuality q = measure_quality(c, {}, 1.1);
+  const std::size_t centre = 6 * 12 + 6;
+  EXPECT_NEAR(q.nearest[centre], 1.0, 1e-12);
+  QualityStats s = summarize_quality(c, q);
+  EXPECT_NEAR(s.closest_pair, 1.0, 1e-12);
+  EXPECT_NEAR(s.nearest_mean, 1.0, 1e-12);
+  EXPECT_NEAR(s.nearest_p01, 1.0, 1e-12);
+  c.uv[centre].x() += 0.03;
+  q = measure_quality(c, {}, 1.1);
+  s = summarize_quality(c, q);
+  EXPECT_NEAR(q.nearest[centre], 0.7, 1e-12);
+  EXPECT_NEAR(q.nearest[centre + 1], 0.7, 1e-12);
+  EXPECT_NEAR(s.closest_pair, 0.7, 1e-12);
+  EXPECT_NEAR(s.nearest_mean, (142.0 + 2 * 0.7) / 144.0, 1e-12);
+  EXPECT_NEAR(s.nearest_p01, 0.7, 1e-12);  // rank 1 of 144 sorted values: the second 0.7
+}
+
 TEST(Connectivity, AlphaIsTheGeometricMeanOfMinLOneOverL) {
   EXPECT_DOUBLE_EQ(alpha_from_lengths({}), 0.01);
   EXPECT_NEAR(alpha_from_lengths({1.0, 0.5, 2.0}), std::cbrt(0.25), 1e-15);

@@ -7,6 +7,8 @@
 #include <gtest/gtest.h>
 
 #include <numbers>
+#include <stdexcept>
+#include <string>
 
 namespace mfp::generator {
 namespace {
@@ -26,6 +28,35 @@ TEST(Offsetting, TableOneAngles) {
   EXPECT_NEAR(t[1], 135 * kDeg, 1e-15);
   EXPECT_NEAR(t[2], 225 * kDeg, 1e-15);
   EXPECT_NEAR(t[3], 270 * kDeg, 1e-15);
+}
+
+// The parallel pattern of insertion and deletion: looks in parallel, acts in order, and an
+// exception from the looks is the first one in order (the one the sequential order would
+// throw), after the acts of the chunks before it and none of its own chunk's.
+TEST(LookThenAct, ActsInOrderAndThrowsTheFirstFailureInOrder) {
+  constexpr std::size_t n = 3 * detail::kLookChunk + 100;
+  std::vector<std::size_t> seen(n, 0), acted;
+  detail::look_then_act(
+      n, true, [&](std::size_t k, std::size_t slot) { seen[k] = slot + 1; }, [&](std::size_t k, std::size_t) { acted.push_back(k); });
+  for (std::size_t k = 0; k < n; ++k) {
+    ASSERT_EQ(seen[k], k % detail::kLookChunk + 1) << k;
+    ASSERT_EQ(acted[k], k);
+  }
+  const std::size_t failing[] = {2 * detail::kLookChunk + 50, detail::kLookChunk + 7000, detail::kLookChunk + 123};
+  acted.clear();
+  try {
+    detail::look_then_act(
+        n, true,
+        [&](std::size_t k, std::size_t) {
+          for (std::size_t f : failing)
+            if (k == f) throw std::runtime_error(std::to_string(k));
+        },
+        [&](std::size_t k, std::size_t) { acted.push_back(k); });
+    FAIL() << "no exception";
+  } catch (const std::runtime_error& e) {
+    EXPECT_EQ(std::string(e.what()), std::to_string(detail::kLookChunk + 123));
+  }
+  EXPECT_EQ(acted.size(), detail::kLookChunk);
 }
 
 struct Fixture {

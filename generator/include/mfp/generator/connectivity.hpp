@@ -8,6 +8,7 @@
 #include "mfp/core/point_cloud.hpp"
 #include "mfp/core/segment_index.hpp"
 
+#include <limits>
 #include <vector>
 
 namespace mfp::generator {
@@ -16,6 +17,9 @@ struct NodeQuality {
   double r = 1.1;
   std::vector<double> alpha;  // per node (boundary nodes too; statistics use interior nodes)
   std::vector<int> nc;
+  // Per node, the pair distance (l(M_p, p, q) + l(M_q, p, q)) / 2 to the nearest node q of
+  // E_r(p) that p sees; +infinity when there is none.
+  std::vector<double> nearest;
 };
 
 struct QualityStats {
@@ -27,6 +31,13 @@ struct QualityStats {
   double fraction_alpha_06 = 0.0;            // interior nodes with alpha(r, p) >= 0.6
   std::vector<std::size_t> nc_histogram;     // count of interior nodes with NC_r = k
   std::vector<std::size_t> alpha_histogram;  // 10 bins of width 0.1 over [0, 1]
+  // Separation, in metric units (NaN when the quality holds no nearest distances), over the
+  // interior nodes (boundary nodes are placed by the curves: the two faces of a crack stand
+  // 2e-4 apart): the closest pair with an interior node (the smallest `nearest`), and the
+  // mean and the 1st percentile of `nearest`.
+  double closest_pair = std::numeric_limits<double>::quiet_NaN();
+  double nearest_mean = std::numeric_limits<double>::quiet_NaN();
+  double nearest_p01 = std::numeric_limits<double>::quiet_NaN();
 };
 
 // Quality of every node of a finished cloud, against its boundary segments.
