@@ -153,13 +153,13 @@ void SegmentIndex::visit_ellipse(const Vec2& p, const Metric2& m, double radius,
 }
 
 int SegmentIndex::find_crossing(const Vec2& p, const Vec2& q, int p_node, int q_node) const {
-  if (segments_.empty()) return -1;
+  if (segments_.empty()) return -1;  // (and the grid has no cells)
   {
     // visit_along visits the rows between p's and q's and the columns between theirs with
     // one more on each side (and one for rounding in the row's span): all within this
     // Chebyshev distance of p's cell.
     const int reach = std::max(std::abs(column(p.x()) - column(q.x())) + 2, std::abs(row(p.y()) - row(q.y())));
-    if (reach < clearance_at(p)) return -1;
+    if (clear_within(p, reach)) return -1;
   }
   bool hit = false;
   int found = -1;
@@ -192,7 +192,7 @@ int SegmentIndex::find_crossing(const Vec2& p, const Vec2& q, int p_node, int q_
 }
 
 double SegmentIndex::metric_distance(const Vec2& p, const Metric2& m, double radius) const {
-  if (segments_.empty()) return std::numeric_limits<double>::infinity();
+  if (segments_.empty()) return std::numeric_limits<double>::infinity();  // (and the grid has no cells)
   {
     // visit_ellipse visits the rows of the ellipse's box and its columns with one more on
     // each side (and one for rounding in the row's span): all within this Chebyshev
@@ -201,7 +201,7 @@ double SegmentIndex::metric_distance(const Vec2& p, const Metric2& m, double rad
     const int reach =
         std::max(std::max(std::abs(column(p.x() + half.x()) - column(p.x())), std::abs(column(p.x() - half.x()) - column(p.x()))) + 2,
                  std::max(std::abs(row(p.y() + half.y()) - row(p.y())), std::abs(row(p.y() - half.y()) - row(p.y()))));
-    if (reach < clearance_at(p)) return std::numeric_limits<double>::infinity();
+    if (clear_within(p, reach)) return std::numeric_limits<double>::infinity();
   }
   double best = std::numeric_limits<double>::infinity();
   visit_ellipse(p, m, radius, [&](int i) {

@@ -61,7 +61,7 @@ NodeQuality measure_quality(const core::PointCloud& cloud, const std::vector<cor
       const int q_node = cloud.kind[j] == core::NodeKind::Interior ? -1 : j;
       if (!segments.crosses(p, q, p_node, q_node)) {
         lengths.push_back(l);
-        nearest = std::min(nearest, 0.5 * (l + cloud.metric[static_cast<std::size_t>(j)].distance(p, q)));
+        nearest = std::min(nearest, detail::pair_distance(p, m, q, cloud.metric[static_cast<std::size_t>(j)]));
       }
     });
     out.nearest[i] = nearest;

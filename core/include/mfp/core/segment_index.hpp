@@ -79,7 +79,11 @@ class SegmentIndex {
   // a segment: a query whose cells all lie closer to its first cell than that meets no
   // segment and returns at once (most queries of a cloud's interior nodes).
   std::vector<std::uint8_t> clearance_;
-  int clearance_at(const Vec2& p) const { return clearance_[static_cast<std::size_t>(row(p.y())) * nx_ + column(p.x())]; }
+  // True when no segment lies in a cell within Chebyshev distance `reach` of p's cell (the
+  // index holds segments).
+  bool clear_within(const Vec2& p, int reach) const {
+    return reach < clearance_[static_cast<std::size_t>(row(p.y())) * nx_ + column(p.x())];
+  }
 };
 
 }  // namespace mfp::core
