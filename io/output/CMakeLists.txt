@@ -12,5 +12,5 @@ add_library(mfp_output
   src/triangulate.cpp
   src/writers.cpp)
 target_include_directories(mfp_output PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
-target_link_libraries(mfp_output PUBLIC mfp_adapt_types mfp_solver_types mfp_generator mfp_core nlohmann_json::nlohmann_json PRIVATE ZLIB::ZLIB CGAL::CGAL)
+target_link_libraries(mfp_output PUBLIC mfp_adapt_types mfp_solver_types mfp_generator mfp_core nlohmann_json::nlohmann_json PRIVATE ZLIB::ZLIB CGAL::CGAL OpenMP::OpenMP_CXX)
 mfp_set_warnings(mfp_output)

@@ -1,43 +1,152 @@
 #include "mfp/solver/shape_functions.hpp"
 
-#include <Eigen/SVD>
+#include <Eigen/Eigenvalues>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace mfp::solver {
+
+namespace {
+
+using Small = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor, 15, 15>;
+
+// The largest eigenvalue of a symmetric matrix: Householder tridiagonalisation, then
+// Newton's method on the characteristic polynomial of the tridiagonal matrix T (its
+// three-term recurrence, T scaled by its Gershgorin bound), started at that bound. Every root
+// of the polynomial is real, so from above the iterates fall monotonically to the largest;
+// they stop when a step no longer falls by more than 4 eps. Only that eigenvalue, to
+// working precision.
+template <typename Matrix>
+double largest_eigenvalue(const Matrix& g) {
+  const Eigen::Tridiagonalization<Matrix> t(g);
+  const auto d = t.diagonal();
+  const auto e = t.subDiagonal();
+  const int m = static_cast<int>(d.size());
+  double bound = 0.0;
+  for (int i = 0; i < m; ++i) bound = std::max(bound, d(i) + (i > 0 ? std::abs(e(i - 1)) : 0.0) + (i + 1 < m ? std::abs(e(i)) : 0.0));
+  if (!(bound > 0.0)) return 0.0;
+  const double eps = std::numeric_limits<double>::epsilon();
+  double x = 1.0;  // in units of the bound
+  for (int iteration = 0; iteration < 200; ++iteration) {
+    // p_k = (d_k - x) p_(k-1) - e_(k-1)^2 p_(k-2) and its derivative.
+    double p0 = 1.0, p1 = d(0) / bound - x, q0 = 0.0, q1 = -1.0;
+    for (int k = 1; k < m; ++k) {
+      const double dk = d(k) / bound - x, ek = e(k - 1) / bound;
+      const double p2 = dk * p1 - ek * ek * p0, q2 = -p1 + dk * q1 - ek * ek * q0;
+      p0 = p1;
+      p1 = p2;
+      q0 = q1;
+      q1 = q2;
+    }
+    if (p1 == 0.0 || q1 == 0.0) break;
+    const double next = x - p1 / q1;
+    if (!(next < x - 4.0 * eps * x)) break;
+    x = next;
+  }
+  return x * bound;
+}
+
+// sigma_max / sigma_min of the upper triangular R: sigma_max^2 is the largest eigenvalue of
+// R^T R, sigma_min^-2 the largest of R^-1 R^-T (each accurate to working precision, where
+// the smallest eigenvalue of R^T R would not be). Fixed sizes for the solver's bases.
+template <int M>
+double condition_of(const Small& r, const Small& r_inverse) {
+  using Fixed = Eigen::Matrix<double, M, M>;
+  const Fixed R = r, Ri = r_inverse;
+  return std::sqrt(largest_eigenvalue<Fixed>(R.transpose() * R) * largest_eigenvalue<Fixed>(Ri * Ri.transpose()));
+}
+
+double condition_of(const Small& r, const Small& r_inverse) {
+  switch (r.rows()) {
+    case 6:
+      return condition_of<6>(r, r_inverse);
+    case 10:
+      return condition_of<10>(r, r_inverse);
+    case 15:
+      return condition_of<15>(r, r_inverse);
+    default:
+      return std::sqrt(largest_eigenvalue<Small>(r.transpose() * r) * largest_eigenvalue<Small>(r_inverse * r_inverse.transpose()));
+  }
+}
+
+}  // namespace
 
 WlsFit wls_fit(const std::vector<core::Vec2>& points, const core::Metric2& metric, int m, double width) {
   const int n = static_cast<int>(points.size());
   const Eigen::Matrix2d L = metric.sqrt().matrix();
-  Eigen::MatrixXd B(n, m);
-  Eigen::VectorXd sqrt_w(n);
-  std::vector<Eigen::Vector2d> xi(n);
+  WlsFit out;
+  out.L = L;
+  out.condition = INFINITY;
+  if (n < m) return out;
+  // The scaled, weighted basis matrix B = W^(1/2) P, n x m by rows (row j: node j), in a
+  // buffer each thread keeps (no allocation per fit).
+  thread_local std::vector<double> q, sqrt_w;
+  const auto row_of = [m](int j) { return static_cast<std::size_t>(j) * static_cast<std::size_t>(m); };
+  q.resize(row_of(n));
+  sqrt_w.resize(static_cast<std::size_t>(n));
   double dmax = 0.0;
   for (int j = 0; j < n; ++j) {
-    xi[j] = L * (points[j] - points[0]);
-    dmax = std::max(dmax, xi[j].norm());
+    const Eigen::Vector2d x = L * (points[j] - points[0]);
+    q[row_of(j)] = x.x();
+    q[row_of(j) + 1] = x.y();
+    dmax = std::max(dmax, x.norm());
   }
   const double dm = 1.5 * dmax, c = width * dm;
   const double tail = std::exp(-(dm / c) * (dm / c));
   for (int j = 0; j < n; ++j) {
-    const double d = xi[j].norm();
+    double* bj = q.data() + row_of(j);
+    const double x = bj[0], y = bj[1];
+    const double d = std::sqrt(x * x + y * y);
     const double w = (std::exp(-(d / c) * (d / c)) - tail) / (1.0 - tail);
-    sqrt_w(j) = std::sqrt(w);
-    const double x = xi[j].x(), y = xi[j].y();
+    sqrt_w[j] = std::sqrt(w);
     const double row[15] = {1.0,          x,         y,         x * x,         x * y,         y * y,         x * x * x,
                             x * x * y,    x * y * y, y * y * y, x * x * x * x, x * x * x * y, x * x * y * y, x * y * y * y,
                             y * y * y * y};
-    for (int k = 0; k < m; ++k) B(j, k) = sqrt_w(j) * row[k];
+    for (int k = 0; k < m; ++k) bj[k] = sqrt_w[j] * row[k];
   }
-  WlsFit out;
-  out.L = L;
-  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(B, Eigen::ComputeThinU | Eigen::ComputeThinV);
-  const auto& s = svd.singularValues();
-  out.condition = s(m - 1) > 0.0 ? s(0) / s(m - 1) : INFINITY;
-  out.full_rank = n >= m && s(m - 1) > 1e-13 * s(0);
+  // B = Q R by classical Gram-Schmidt with a second pass (orthogonal Q to working precision
+  // for any condition number the solver accepts), Q overwriting B.
+  Small R = Small::Zero(m, m);
+  double dots[15];
+  for (int k = 0; k < m; ++k) {
+    for (int pass = 0; pass < 2; ++pass) {
+      std::fill(dots, dots + k, 0.0);
+      for (int j = 0; j < n; ++j) {
+        const double* bj = q.data() + row_of(j);
+        for (int i = 0; i < k; ++i) dots[i] += bj[i] * bj[k];
+      }
+      for (int j = 0; j < n; ++j) {
+        double* bj = q.data() + row_of(j);
+        double sum = 0.0;
+        for (int i = 0; i < k; ++i) sum += dots[i] * bj[i];
+        bj[k] -= sum;
+      }
+      for (int i = 0; i < k; ++i) R(i, k) += dots[i];
+    }
+    double norm2 = 0.0;
+    for (int j = 0; j < n; ++j) norm2 += q[row_of(j) + k] * q[row_of(j) + k];
+    const double norm = std::sqrt(norm2);
+    if (!(norm > 0.0)) return out;  // a column in the span of the others: rank deficient
+    R(k, k) = norm;
+    for (int j = 0; j < n; ++j) q[row_of(j) + k] /= norm;
+  }
+  // The singular values of B are those of R.
+  Small Rinv = Small::Identity(m, m);
+  R.triangularView<Eigen::Upper>().solveInPlace(Rinv);
+  out.condition = condition_of(R, Rinv);
+  out.full_rank = out.condition < 1e13;
   if (!out.full_rank) return out;
-  // Coefficients a = V S^-1 U^T W^(1/2) u: row k of A is the weight vector of a_k.
-  out.coefficients = svd.matrixV() * s.cwiseInverse().asDiagonal() * svd.matrixU().transpose() * sqrt_w.asDiagonal();
+  // Coefficients a = R^-1 Q^T W^(1/2) u: row k of A is the weight vector of a_k (R^-1 upper
+  // triangular).
+  out.coefficients.resize(m, n);
+  for (int j = 0; j < n; ++j)
+    for (int a = 0; a < m; ++a) {
+      double sum = 0.0;
+      for (int b = a; b < m; ++b) sum += Rinv(a, b) * q[row_of(j) + b];
+      out.coefficients(a, j) = sum * sqrt_w[j];
+    }
   return out;
 }
 

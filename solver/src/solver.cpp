@@ -637,7 +637,15 @@ class Assembly {
         // bound of the Taylor remainder, sum_j |w_j| |xi_j|^p (the first term the basis does
         // not reproduce: p = 3 quadratic, 4 cubic, 5 quartic).
         const Eigen::Matrix2d L = metric.sqrt().matrix();
-        const double remainder_power = basis_degree(options.basis) + 1.0;
+        const int remainder_power = basis_degree(options.basis) + 1;
+        // |xi_j|^p for each stencil node (the same for every width).
+        std::vector<double> distance_power(pts.size());
+        for (std::size_t j = 1; j < pts.size(); ++j) {
+          const double r = (L * (pts[j] - pts[0])).norm();
+          double v = r;
+          for (int k = 1; k < remainder_power; ++k) v *= r;
+          distance_power[j] = v;
+        }
         double best_bound = INFINITY;
         bool positive = false;
         const std::vector<double> widths =
@@ -649,8 +657,7 @@ class Assembly {
           if (centre > 0.0) {
             double bound = 0.0;
             for (std::size_t j = 1; j < pts.size(); ++j)
-              bound += std::abs(w.weights(kDxx, static_cast<int>(j)) + w.weights(kDyy, static_cast<int>(j))) *
-                       std::pow((L * (pts[j] - pts[0])).norm(), remainder_power);
+              bound += std::abs(w.weights(kDxx, static_cast<int>(j)) + w.weights(kDyy, static_cast<int>(j))) * distance_power[j];
             if (!positive || bound < best_bound) {
               best_bound = bound;
               best_centre = centre;

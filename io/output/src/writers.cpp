@@ -125,6 +125,7 @@ namespace {
 class AppendedArrays {
  public:
   static constexpr std::size_t kBlock = 1 << 20;  // uncompressed bytes per block
+  static constexpr int kLevel = 1;                // zlib's fastest: 4% larger than its default, half the time
 
   template <typename T>
   void add(std::ostringstream& xml, const char* type, const std::string& name, int components, const std::vector<T>& values) {
@@ -134,20 +135,27 @@ class AppendedArrays {
     const char* raw = reinterpret_cast<const char*>(values.data());
     const std::size_t blocks = (bytes + kBlock - 1) / kBlock;
     std::vector<std::uint64_t> header{blocks, kBlock, bytes % kBlock};
-    std::string compressed;
+    // The blocks are independent streams: compressed in parallel, concatenated in order
+    // (the same bytes on any number of threads).
+    std::vector<std::string> compressed(blocks);
+    bool failed = false;
+#if defined(_OPENMP)
+#pragma omp parallel for schedule(dynamic, 1) reduction(|| : failed)
+#endif
     for (std::size_t b = 0; b < blocks; ++b) {
       const std::size_t size = std::min(kBlock, bytes - b * kBlock);
       uLongf out_size = compressBound(static_cast<uLong>(size));
-      std::string block(out_size, '\0');
+      std::string& block = compressed[b];
+      block.assign(out_size, '\0');
       const int rc = compress2(reinterpret_cast<Bytef*>(block.data()), &out_size, reinterpret_cast<const Bytef*>(raw + b * kBlock),
-                               static_cast<uLong>(size), 6);
-      MFP_CHECK(rc == Z_OK, "zlib could not compress a VTU array");
+                               static_cast<uLong>(size), kLevel);
+      failed = failed || rc != Z_OK;
       block.resize(out_size);
-      header.push_back(out_size);
-      compressed += block;
     }
+    MFP_CHECK(!failed, "zlib could not compress a VTU array");
+    for (const std::string& block : compressed) header.push_back(block.size());
     data_.append(reinterpret_cast<const char*>(header.data()), header.size() * sizeof(std::uint64_t));
-    data_ += compressed;
+    for (const std::string& block : compressed) data_ += block;
   }
   const std::string& data() const { return data_; }
 

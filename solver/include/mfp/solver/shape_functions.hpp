@@ -7,8 +7,9 @@
 // cubic, m = 10) is fitted to nodal values in the weighted least-squares sense with the
 // normalised Gaussian weight of Onate et al.:
 //   w(d) = (exp(-(d/c)^2) - exp(-(dm/c)^2)) / (1 - exp(-(dm/c)^2)),  dm = 1.5 max |xi_j|, c = width dm.
-// The fit is solved through the singular value decomposition of W^(1/2) P (never the
-// normal equations), which also gives the condition number. The result is, for each of
+// The fit is solved through a QR factorisation of W^(1/2) P (Gram-Schmidt with a second
+// pass; never the normal equations); the condition number sigma_max / sigma_min is that of R,
+// from the largest eigenvalues of R^T R and R^-1 R^-T (docs/solver.md). The result is, for each of
 // u, u_x, u_y, u_xx, u_xy, u_yy at x0, one weight per stencil node: D u(x0) ~ sum_j w_j u_j.
 #pragma once
 
