@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/SVD>
+
 #include <cmath>
 #include <random>
 
@@ -83,6 +85,60 @@ TEST(ShapeFunctions, CubicBasisReproducesCubicsOnStretchedClouds) { check(3, 10,
 // The quartic basis of the estimate's operator (adapt.estimate_basis: quartic).
 TEST(ShapeFunctions, QuarticBasisReproducesQuartics) { check(4, 15, 0.05, 0.05, 30, 6); }
 TEST(ShapeFunctions, QuarticBasisReproducesQuarticsOnStretchedClouds) { check(4, 15, 0.05, 0.0025, 50, 7); }
+
+// The condition number is the 2-norm one of B = W^(1/2) P (header formula), as a singular
+// value decomposition of B gives it, and the coefficients are B's pseudo-inverse times W^(1/2),
+// on nearly degenerate stencils too (points near a line: conditions from 40 to 3e7).
+TEST(ShapeFunctions, ConditionAndCoefficientsAreThoseOfTheSingularValueDecomposition) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int trial = 0; trial < 60; ++trial) {
+    const int m = trial % 3 == 0 ? 6 : (trial % 3 == 1 ? 10 : 15);
+    const int n = m == 6 ? 12 : (m == 10 ? 20 : 40);
+    const double flat = std::pow(10.0, -0.5 * (trial % 4));  // 1 down to 0.03: near a line
+    const double width = trial % 2 == 0 ? 0.15 : 0.5;
+    std::vector<Vec2> pts{Vec2(0.3, -0.2)};
+    while (static_cast<int>(pts.size()) < n) pts.push_back(pts[0] + 0.05 * Vec2(u(rng), flat * u(rng)));
+    const Metric2 metric = Metric2::isotropic(0.05);
+    const WlsFit fit = wls_fit(pts, metric, m, width);
+    // B as the header defines it.
+    const Eigen::Matrix2d L = metric.sqrt().matrix();
+    double dmax = 0.0;
+    for (const Vec2& p : pts) dmax = std::max(dmax, (L * (p - pts[0])).norm());
+    const double dm = 1.5 * dmax, c = width * dm, tail = std::exp(-(dm / c) * (dm / c));
+    Eigen::MatrixXd B(n, m);
+    Eigen::VectorXd sqrt_w(n);
+    for (int j = 0; j < n; ++j) {
+      const Eigen::Vector2d xi = L * (pts[j] - pts[0]);
+      const double x = xi.x(), y = xi.y(), d = xi.norm();
+      sqrt_w(j) = std::sqrt((std::exp(-(d / c) * (d / c)) - tail) / (1.0 - tail));
+      const double row[15] = {1,
+                              x,
+                              y,
+                              x * x,
+                              x * y,
+                              y * y,
+                              x * x * x,
+                              x * x * y,
+                              x * y * y,
+                              y * y * y,
+                              x * x * x * x,
+                              x * x * x * y,
+                              x * x * y * y,
+                              x * y * y * y,
+                              y * y * y * y};
+      for (int k = 0; k < m; ++k) B(j, k) = sqrt_w(j) * row[k];
+    }
+    const Eigen::JacobiSVD<Eigen::MatrixXd> svd(B, Eigen::ComputeThinU | Eigen::ComputeThinV);
+    const auto& s = svd.singularValues();
+    const double condition = s(0) / s(m - 1);
+    ASSERT_TRUE(fit.full_rank) << "trial " << trial << " condition " << condition;
+    EXPECT_NEAR(fit.condition, condition, 1e-8 * condition) << "trial " << trial;
+    const Eigen::MatrixXd coefficients = svd.matrixV() * s.cwiseInverse().asDiagonal() * svd.matrixU().transpose() * sqrt_w.asDiagonal();
+    const double size = coefficients.cwiseAbs().maxCoeff();
+    EXPECT_LT((fit.coefficients - coefficients).cwiseAbs().maxCoeff(), 1e-15 * condition * size) << "trial " << trial;
+  }
+}
 
 TEST(ShapeFunctions, CollinearStencilIsRankDeficient) {
   std::vector<Vec2> pts;
