@@ -270,10 +270,10 @@ std::vector<int> StencilBuilder::build(int i, int n, const core::Metric2& m) con
   // Collects the `want` nearest candidates and scans them, nearest first, for visible ones;
   // the scan stops as soon as it holds n - 1 of them and one in every quadrant (the
   // selection below is then the same as from a longer list). Returns whether it stopped so.
-  auto collect = [&](std::size_t want) {
+  auto collect = [&](std::size_t want, int attempts) {
     // Unit spacing in the metric: a disc of radius R holds about pi R^2 nodes.
     double radius = std::sqrt(static_cast<double>(want) / std::numbers::pi) + 1.0;
-    for (int attempt = 0; attempt < 12; ++attempt, radius *= 2.0) {
+    for (int attempt = 0; attempt < attempts; ++attempt, radius *= 2.0) {
       cand.clear();
       const double r2 = radius * radius;
       impl_->index.query_ellipse(p, m, radius, [&](int j, const Vec2& q) {
@@ -295,8 +295,12 @@ std::vector<int> StencilBuilder::build(int i, int n, const core::Metric2& m) con
         visible);
   };
   // The 3n nearest suffice for most nodes; the 8n nearest where a quadrant is still empty
-  // (at the boundary, and next to abrupt changes of spacing).
-  if (!collect(static_cast<std::size_t>(3 * n))) collect(static_cast<std::size_t>(8 * n));
+  // (at the boundary, and next to abrupt changes of spacing). First one disc of about 1.5 n
+  // nodes: the candidates within a disc are the nearest ones, in the same order, so a scan
+  // that stops inside it selects what the longer lists would (most interior nodes stop
+  // after n - 1 candidates); otherwise the longer lists.
+  if (collect(static_cast<std::size_t>((3 * n + 1) / 2), 1)) return balanced_stencil(i, n, visible);
+  if (!collect(static_cast<std::size_t>(3 * n), 12)) collect(static_cast<std::size_t>(8 * n), 12);
   return balanced_stencil(i, n, visible);
 }
 
