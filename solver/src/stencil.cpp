@@ -266,6 +266,12 @@ std::vector<int> StencilBuilder::build(int i, int n, const core::Metric2& m) con
     axis_b = -cloud_.normal[i];
     axis_a = Vec2(axis_b.y(), -axis_b.x());
   }
+  // An interior node's metric distance to the boundary (within kClearReach): a candidate
+  // nearer than that sees the node (its segment lies inside a disc the boundary does not
+  // enter), without the crossing test. The margin keeps rounding on the safe side.
+  constexpr double kClearReach = 6.0;
+  const double clear = p_node >= 0 ? 0.0 : std::min(kClearReach, impl_->segments.metric_distance(p, m, kClearReach)) * (1.0 - 1e-9);
+  const double clear2 = clear * clear;
   std::vector<Candidate> cand, visible;
   // Collects the `want` nearest candidates and scans them, nearest first, for visible ones;
   // the scan stops as soon as it holds n - 1 of them and one in every quadrant (the
@@ -289,6 +295,7 @@ std::vector<int> StencilBuilder::build(int i, int n, const core::Metric2& m) con
     return scan_candidates(
         cand, want, n,
         [&](const Candidate& c) {
+          if (c.d < clear2) return true;  // c.d: the squared metric distance
           const int q_node = cloud_.kind[c.id] == core::NodeKind::Interior ? -1 : c.id;
           return !impl_->segments.crosses(p, cloud_.uv[c.id], p_node, q_node);
         },
