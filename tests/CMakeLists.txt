@@ -68,7 +68,8 @@ target_include_directories(solver_test PRIVATE ${PROJECT_SOURCE_DIR}/solver/src)
 mfp_test(adapt_test LINKS mfp_adapt SOURCES
   unit/adapt/metric_ops_test.cpp
   unit/adapt/estimate_test.cpp
-  unit/adapt/next_metrics_test.cpp)
+  unit/adapt/next_metrics_test.cpp
+  unit/adapt/loop_test.cpp)
 
 # The Python module (python/), by pytest with Debian's python3.
 if(MFP_PYTHON)

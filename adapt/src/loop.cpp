@@ -5,6 +5,7 @@
 #include "mfp/core/timer.hpp"
 #include "mfp/solver/processes.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <sstream>
@@ -85,14 +86,35 @@ void generate_level(LevelResult& r, const core::MetricField* field, const std::s
   r.generator = g.summary;
 }
 
-// Step 2: the solution and its defect-correction error estimate; "" or why it failed.
+double largest_estimate(const solver::EstimatedSolution& es) {
+  double m = 0.0;
+  for (double e : es.error) m = std::max(m, std::abs(e));
+  return m;
+}
+
+// Step 2: the solution and its defect-correction error estimate; "" or why it failed. A
+// level whose square solve broke down is solved again by least-squares collocation (one
+// process; not on a closed surface whose mean is fixed, which that scheme refuses), and
+// keeps that solve when its estimate is the smaller.
 std::string solve_and_estimate_level(LevelResult& r, const AdaptInputs& in, const solver::SolverOptions& higher) {
   core::Stopwatch clock;
   solver::EstimatedSolution es = solver::solve_and_estimate(r.cloud, in.problem, in.solver, higher);
   if (!es.solution.summary.converged) return failure(r.level, es.solution.summary.message);
   if (!es.estimated) return failure(r.level, "no error estimate: " + es.message);
-  r.t_solve = clock.seconds() - es.seconds;
-  r.t_estimate = es.seconds;
+  double seconds_estimate = es.seconds;
+  if (in.solver.collocation == solver::Collocation::Square && solver::processes().size == 1 && solve_broke_down(es.solution.u, es.error)) {
+    solver::SolverOptions ls = in.solver;
+    ls.collocation = solver::Collocation::LeastSquares;
+    solver::EstimatedSolution again = solver::solve_and_estimate(r.cloud, in.problem, ls, higher);
+    seconds_estimate += again.seconds;
+    if (again.solution.summary.converged && again.estimated && largest_estimate(again) < largest_estimate(es)) {
+      r.rescued = true;
+      r.square_est_max = largest_estimate(es);
+      es = std::move(again);
+    }
+  }
+  r.t_solve = clock.seconds() - seconds_estimate;
+  r.t_estimate = seconds_estimate;
   r.solve = es.solution.summary;
   r.uh = std::move(es.solution.u);
   r.defect_rows_skipped = es.rows_skipped;
@@ -135,13 +157,25 @@ std::string level_line(const LevelResult& r, bool exact_known) {
                 "level %d: %zu points, est_max %.3e%s, alpha_1.1 %.3f, %.2f s (generate %.2f, solve %.2f, estimate %.2f, fit %.2f)",
                 r.level, r.cloud.size(), r.est_max, err, r.generator.final_pass().quality.alpha_r, r.t_total, r.t_generate, r.t_solve,
                 r.t_estimate, r.t_fit);
-  return line;
+  if (!r.rescued) return line;
+  char rescue[160];
+  std::snprintf(rescue, sizeof rescue, "; the square solve broke down (est_max %.3e), re-solved by least-squares collocation",
+                r.square_est_max);
+  return std::string(line) + rescue;
 }
 
 }  // namespace
 
 // The loop, in the manner of MFEM's ex6 and deal.II's step-6: for each level, generate,
 // solve and estimate, measure, write (on_level), stop test, next metrics.
+bool solve_broke_down(const std::vector<double>& uh, const std::vector<double>& error) {
+  if (uh.empty()) return false;
+  const auto [lo, hi] = std::minmax_element(uh.begin(), uh.end());
+  double largest = 0.0;
+  for (double e : error) largest = std::max(largest, std::abs(e));
+  return largest > kBreakdown * (*hi - *lo);
+}
+
 AdaptResult run_adaptive(const AdaptInputs& in, const std::function<void(const LevelResult&)>& on_level,
                          const std::function<void(const std::string&)>& log) {
   const std::string invalid = in.adapt.validate();

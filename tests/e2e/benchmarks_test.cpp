@@ -4,9 +4,11 @@
 #include "cli_support.hpp"
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <string>
 #include <vector>
 
@@ -152,6 +154,36 @@ TEST(Benchmarks, LshapeAdaptiveErrorFallsAtLeastAsPointsToTheMinus08) {
   EXPECT_NE(report.find("adaptive (rate "), std::string::npos);
   EXPECT_NE(report.find("uniform (rate "), std::string::npos);
   EXPECT_NE(report.find("uniform/level-00/cloud.svg"), std::string::npos);
+}
+
+// The eps = 0.001 layer with the defaults, the whole shipped case: no level breaks down. (Its
+// level 6, 45902 points, broke down in the square scheme when the QR fits came in, session
+// 13: err_max 48.8 after 0.32, est_max 3.4e4; least-squares collocation re-solves such a
+// level: docs/adapt.md, "Broken levels".) Every level within 1.5x of the one before, the
+// effectivity within [0.5, 3] on the last four, and a rescued level's estimate below its
+// square solve's.
+TEST(Benchmarks, NoLevelOfTheThinLayerBreaksDown) {
+  const auto dir = test::temp_dir("bench-layer-0001");
+  const auto a = adapt_table(test::source_path("cases/benchmarks/boundary-layer-0001.yaml"), dir / "run", dir);
+  ASSERT_GE(a.size(), 6u);
+  for (std::size_t k = 1; k < a.size(); ++k) EXPECT_LE(a[k].err_max, 1.5 * a[k - 1].err_max) << "level " << k;
+  for (std::size_t k = a.size() - 4; k < a.size(); ++k) {
+    EXPECT_GE(a[k].effectivity, 0.5) << "level " << k;
+    EXPECT_LE(a[k].effectivity, 3.0) << "level " << k;
+  }
+  EXPECT_LT(a.back().err_max, 0.3);
+  int rescued = 0;
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    char name[32];
+    std::snprintf(name, sizeof name, "level-%02zu", k);
+    const auto level = nlohmann::json::parse(slurp(dir / "run" / name / "level.json"));
+    const auto& solve = level.at("solve");
+    if (!solve.contains("collocation")) continue;
+    ASSERT_TRUE(solve.at("collocation").contains("rescued_square_est_max")) << name;
+    EXPECT_LT(level.at("est_max").get<double>(), solve.at("collocation").at("rescued_square_est_max").get<double>()) << name;
+    ++rescued;
+  }
+  RecordProperty("rescued_levels", std::to_string(rescued));
 }
 
 // The error of a run at n points by log-log interpolation between its levels, or along the

@@ -46,6 +46,9 @@ LevelRecord level_record(const adapt::LevelResult& r, bool exact) {
   o.stencils_reweighted = r.solve.stencils_reweighted;
   o.stencils_nonpositive = r.solve.stencils_nonpositive;
   o.max_condition = r.solve.max_condition;
+  o.collocation_rows = r.solve.collocation_rows;
+  o.rescued = r.rescued;
+  o.square_est_max = r.square_est_max;
   return o;
 }
 
@@ -87,6 +90,11 @@ nlohmann::json to_json(const LevelRecord& r) {
                   {"reweighted", r.stencils_reweighted},
                   {"nonpositive", r.stencils_nonpositive},
                   {"max_condition", r.max_condition}}}};
+  // Least-squares collocation only (the square scheme's files are unchanged).
+  if (r.collocation_rows > 0) {
+    j["solve"]["collocation"] = {{"scheme", "least_squares"}, {"rows", r.collocation_rows}};
+    if (r.rescued) j["solve"]["collocation"]["rescued_square_est_max"] = r.square_est_max;
+  }
   return j;
 }
 
@@ -136,6 +144,12 @@ LevelRecord level_record_from_json(const nlohmann::json& j) {
       r.stencils_reweighted = st.value("reweighted", std::size_t{0});
       r.stencils_nonpositive = st.value("nonpositive", std::size_t{0});
       r.max_condition = st.value("max_condition", 0.0);
+    }
+    if (s.contains("collocation")) {
+      const auto& c = s.at("collocation");
+      r.collocation_rows = c.value("rows", std::size_t{0});
+      r.rescued = c.contains("rescued_square_est_max");
+      r.square_est_max = c.value("rescued_square_est_max", 0.0);
     }
   }
   return r;

@@ -34,6 +34,11 @@ struct LevelResult {
   double err_max = 0.0, err_rms = 0.0;  // true errors (exact known)
   double est_max = 0.0, est_rms = 0.0;
   double effectivity = 0.0;  // est / err in the chosen norm
+  // The square scheme's estimate said the level's solve broke down (est_max more than
+  // kBreakdown times the range of uh) and least-squares collocation re-solved it (its
+  // solution, estimate and summary are the level's): docs/adapt.md, "Broken levels".
+  bool rescued = false;
+  double square_est_max = 0.0;  // the square scheme's est_max when rescued
   double t_generate = 0.0, t_solve = 0.0, t_estimate = 0.0, t_fit = 0.0, t_total = 0.0;
   FitSummary fit;
   std::vector<core::Metric2> next;    // the next level's metrics at the nodes (empty at the last level); tangent planes on a surface
@@ -60,6 +65,14 @@ struct AdaptInputs {
   // Called as each phase starts ("generate", "solve", "estimate", "fit"), for progress display.
   std::function<void(int level, const char* phase)> on_phase;
 };
+
+// A level's solve has broken down when its estimated error (the defect correction, per node)
+// is more than kBreakdown times the range of its solution uh: the correction says uh is no
+// solution at all (a grid-scale near-null mode of the square system on that cloud). The
+// loop then solves the level again by least-squares collocation (docs/adapt.md, "Broken
+// levels").
+constexpr double kBreakdown = 10.0;
+bool solve_broke_down(const std::vector<double>& uh, const std::vector<double>& error);
 
 // The error the stopping test and the headline use: the estimate in the chosen norm, or
 // the true error with estimator exact.

@@ -43,6 +43,11 @@ struct LevelRecord {
   // condition number (docs/solver.md, "Shape functions").
   std::size_t stencils_enlarged = 0, stencils_reweighted = 0, stencils_nonpositive = 0;
   double max_condition = 0.0;
+  // Least-squares collocation: its rows (0 for the square scheme), and whether it re-solved
+  // a broken square solve (with the square solve's est_max).
+  std::size_t collocation_rows = 0;
+  bool rescued = false;
+  double square_est_max = 0.0;
 };
 
 LevelRecord level_record(const adapt::LevelResult& r, bool exact);
