@@ -84,33 +84,52 @@ std::string cloud_csv(const core::PointCloud& c, const generator::NodeQuality& q
   std::string out = "id,kind,x,y,z,pu,pv,m11,m12,m22,curve,nx,ny,alpha,nc";
   for (const auto& [name, values] : extra) out += "," + name;
   out += ",patch\n";
-  out.reserve(c.size() * 160);
-  for (std::size_t i = 0; i < c.size(); ++i) {
-    const auto& m = c.metric[i];
-    out += std::to_string(i);
-    out += ',';
-    out += core::to_string(c.kind[i]);
-    for (double v : {c.xyz[i].x(), c.xyz[i].y(), c.xyz[i].z(), c.uv[i].x(), c.uv[i].y(), m.a(), m.b(), m.c()}) {
-      out += ',';
-      out += format_double(v);
+  // Blocks of rows formatted in parallel, joined in order (the same bytes on any number of
+  // threads).
+  constexpr std::size_t kRows = 8192;
+  const std::size_t blocks = (c.size() + kRows - 1) / kRows;
+  std::vector<std::string> text(blocks);
+#if defined(_OPENMP)
+#pragma omp parallel for schedule(dynamic, 1)
+#endif
+  for (std::size_t b = 0; b < blocks; ++b) {
+    std::string& t = text[b];
+    const std::size_t end = std::min(c.size(), (b + 1) * kRows);
+    t.reserve((end - b * kRows) * 160);
+    for (std::size_t i = b * kRows; i < end; ++i) {
+      const auto& m = c.metric[i];
+      t += std::to_string(i);
+      t += ',';
+      t += core::to_string(c.kind[i]);
+      for (double v : {c.xyz[i].x(), c.xyz[i].y(), c.xyz[i].z(), c.uv[i].x(), c.uv[i].y(), m.a(), m.b(), m.c()}) {
+        t += ',';
+        t += format_double(v);
+      }
+      t += ',';
+      if (c.curve[i] >= 0) t += c.curve_names[c.curve[i]];
+      t += ',';
+      t += format_double(c.normal[i].x());
+      t += ',';
+      t += format_double(c.normal[i].y());
+      t += ',';
+      t += format_double(q.alpha[i]);
+      t += ',';
+      t += std::to_string(q.nc[i]);
+      for (const auto& [name, values] : extra) {
+        t += ',';
+        t += format_double((*values)[i]);
+      }
+      t += ',';
+      if (!c.patch.empty()) t += c.patch_names[c.patch[i]];
+      t += '\n';
     }
-    out += ',';
-    if (c.curve[i] >= 0) out += c.curve_names[c.curve[i]];
-    out += ',';
-    out += format_double(c.normal[i].x());
-    out += ',';
-    out += format_double(c.normal[i].y());
-    out += ',';
-    out += format_double(q.alpha[i]);
-    out += ',';
-    out += std::to_string(q.nc[i]);
-    for (const auto& [name, values] : extra) {
-      out += ',';
-      out += format_double((*values)[i]);
-    }
-    out += ',';
-    if (!c.patch.empty()) out += c.patch_names[c.patch[i]];
-    out += '\n';
+  }
+  std::size_t size = out.size();
+  for (const std::string& t : text) size += t.size();
+  out.reserve(size);
+  for (std::string& t : text) {
+    out += t;
+    std::string().swap(t);
   }
   return out;
 }
