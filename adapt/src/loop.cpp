@@ -86,9 +86,9 @@ void generate_level(LevelResult& r, const core::MetricField* field, const std::s
   r.generator = g.summary;
 }
 
-double largest_estimate(const solver::EstimatedSolution& es) {
+double largest_abs(const std::vector<double>& values) {
   double m = 0.0;
-  for (double e : es.error) m = std::max(m, std::abs(e));
+  for (double v : values) m = std::max(m, std::abs(v));
   return m;
 }
 
@@ -107,9 +107,8 @@ std::string solve_and_estimate_level(LevelResult& r, const AdaptInputs& in, cons
     ls.collocation = solver::Collocation::LeastSquares;
     solver::EstimatedSolution again = solver::solve_and_estimate(r.cloud, in.problem, ls, higher);
     seconds_estimate += again.seconds;
-    if (again.solution.summary.converged && again.estimated && largest_estimate(again) < largest_estimate(es)) {
-      r.rescued = true;
-      r.square_est_max = largest_estimate(es);
+    if (again.solution.summary.converged && again.estimated && largest_abs(again.error) < largest_abs(es.error)) {
+      r.square_est_max = largest_abs(es.error);
       es = std::move(again);
     }
   }
@@ -157,7 +156,7 @@ std::string level_line(const LevelResult& r, bool exact_known) {
                 "level %d: %zu points, est_max %.3e%s, alpha_1.1 %.3f, %.2f s (generate %.2f, solve %.2f, estimate %.2f, fit %.2f)",
                 r.level, r.cloud.size(), r.est_max, err, r.generator.final_pass().quality.alpha_r, r.t_total, r.t_generate, r.t_solve,
                 r.t_estimate, r.t_fit);
-  if (!r.rescued) return line;
+  if (!r.rescued()) return line;
   char rescue[160];
   std::snprintf(rescue, sizeof rescue, "; the square solve broke down (est_max %.3e), re-solved by least-squares collocation",
                 r.square_est_max);
@@ -171,9 +170,7 @@ std::string level_line(const LevelResult& r, bool exact_known) {
 bool solve_broke_down(const std::vector<double>& uh, const std::vector<double>& error) {
   if (uh.empty()) return false;
   const auto [lo, hi] = std::minmax_element(uh.begin(), uh.end());
-  double largest = 0.0;
-  for (double e : error) largest = std::max(largest, std::abs(e));
-  return largest > kBreakdown * (*hi - *lo);
+  return largest_abs(error) > kBreakdown * (*hi - *lo);
 }
 
 AdaptResult run_adaptive(const AdaptInputs& in, const std::function<void(const LevelResult&)>& on_level,

@@ -51,23 +51,22 @@ double largest_eigenvalue(const Matrix& g) {
 // sigma_max / sigma_min of the upper triangular R: sigma_max^2 is the largest eigenvalue of
 // R^T R, sigma_min^-2 the largest of R^-1 R^-T (each accurate to working precision, where
 // the smallest eigenvalue of R^T R would not be). Fixed sizes for the solver's bases.
-template <int M>
-double condition_of(const Small& r, const Small& r_inverse) {
-  using Fixed = Eigen::Matrix<double, M, M>;
-  const Fixed R = r, Ri = r_inverse;
-  return std::sqrt(largest_eigenvalue<Fixed>(R.transpose() * R) * largest_eigenvalue<Fixed>(Ri * Ri.transpose()));
+template <typename Matrix>
+double condition_in(const Small& r, const Small& r_inverse) {
+  const Matrix R = r, Ri = r_inverse;
+  return std::sqrt(largest_eigenvalue<Matrix>(R.transpose() * R) * largest_eigenvalue<Matrix>(Ri * Ri.transpose()));
 }
 
 double condition_of(const Small& r, const Small& r_inverse) {
   switch (r.rows()) {
     case 6:
-      return condition_of<6>(r, r_inverse);
+      return condition_in<Eigen::Matrix<double, 6, 6>>(r, r_inverse);
     case 10:
-      return condition_of<10>(r, r_inverse);
+      return condition_in<Eigen::Matrix<double, 10, 10>>(r, r_inverse);
     case 15:
-      return condition_of<15>(r, r_inverse);
+      return condition_in<Eigen::Matrix<double, 15, 15>>(r, r_inverse);
     default:
-      return std::sqrt(largest_eigenvalue<Small>(r.transpose() * r) * largest_eigenvalue<Small>(r_inverse * r_inverse.transpose()));
+      return condition_in<Small>(r, r_inverse);
   }
 }
 

@@ -47,7 +47,6 @@ LevelRecord level_record(const adapt::LevelResult& r, bool exact) {
   o.stencils_nonpositive = r.solve.stencils_nonpositive;
   o.max_condition = r.solve.max_condition;
   o.collocation_rows = r.solve.collocation_rows;
-  o.rescued = r.rescued;
   o.square_est_max = r.square_est_max;
   return o;
 }
@@ -93,7 +92,7 @@ nlohmann::json to_json(const LevelRecord& r) {
   // Least-squares collocation only (the square scheme's files are unchanged).
   if (r.collocation_rows > 0) {
     j["solve"]["collocation"] = {{"scheme", "least_squares"}, {"rows", r.collocation_rows}};
-    if (r.rescued) j["solve"]["collocation"]["rescued_square_est_max"] = r.square_est_max;
+    if (r.square_est_max > 0.0) j["solve"]["collocation"]["rescued_square_est_max"] = r.square_est_max;
   }
   return j;
 }
@@ -148,7 +147,6 @@ LevelRecord level_record_from_json(const nlohmann::json& j) {
     if (s.contains("collocation")) {
       const auto& c = s.at("collocation");
       r.collocation_rows = c.value("rows", std::size_t{0});
-      r.rescued = c.contains("rescued_square_est_max");
       r.square_est_max = c.value("rescued_square_est_max", 0.0);
     }
   }

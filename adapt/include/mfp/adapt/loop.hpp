@@ -34,11 +34,12 @@ struct LevelResult {
   double err_max = 0.0, err_rms = 0.0;  // true errors (exact known)
   double est_max = 0.0, est_rms = 0.0;
   double effectivity = 0.0;  // est / err in the chosen norm
-  // The square scheme's estimate said the level's solve broke down (est_max more than
+  // When the square scheme's estimate said the level's solve broke down (est_max more than
   // kBreakdown times the range of uh) and least-squares collocation re-solved it (its
-  // solution, estimate and summary are the level's): docs/adapt.md, "Broken levels".
-  bool rescued = false;
-  double square_est_max = 0.0;  // the square scheme's est_max when rescued
+  // solution, estimate and summary are the level's): the square solve's est_max, else 0
+  // (docs/adapt.md, "Broken levels").
+  double square_est_max = 0.0;
+  bool rescued() const { return square_est_max > 0.0; }
   double t_generate = 0.0, t_solve = 0.0, t_estimate = 0.0, t_fit = 0.0, t_total = 0.0;
   FitSummary fit;
   std::vector<core::Metric2> next;    // the next level's metrics at the nodes (empty at the last level); tangent planes on a surface

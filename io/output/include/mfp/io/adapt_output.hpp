@@ -43,10 +43,9 @@ struct LevelRecord {
   // condition number (docs/solver.md, "Shape functions").
   std::size_t stencils_enlarged = 0, stencils_reweighted = 0, stencils_nonpositive = 0;
   double max_condition = 0.0;
-  // Least-squares collocation: its rows (0 for the square scheme), and whether it re-solved
-  // a broken square solve (with the square solve's est_max).
+  // Least-squares collocation: its rows (0 for the square scheme), and when it re-solved a
+  // broken square solve the square solve's est_max (else 0).
   std::size_t collocation_rows = 0;
-  bool rescued = false;
   double square_est_max = 0.0;
 };
 
