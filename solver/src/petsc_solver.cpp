@@ -155,7 +155,7 @@ class PetscSolver final : public LinearSolver {
       // The rows in row order, then the caller's matrix released: the copies do not all stand
       // in memory while hypre sets up (reads_matrix() is false).
       Eigen::SparseMatrix<double, Eigen::RowMajor> R = A;
-      A = Eigen::SparseMatrix<double>();
+      Eigen::SparseMatrix<double>().swap(A);  // assigning an empty matrix would keep A's storage
       std::vector<PetscInt> diagonal(local_.size(), 0), off(local_.size(), 0);
       for (std::size_t k = 0; k < local_.size(); ++k)
         for (Eigen::SparseMatrix<double, Eigen::RowMajor>::InnerIterator it(R, local_[k]); it; ++it) {

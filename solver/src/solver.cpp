@@ -830,9 +830,11 @@ Eigen::VectorXd all_unknowns(const System& sys, const Eigen::VectorXd& free, boo
   return x;
 }
 
-// Assembles, factorises and solves; x holds every unknown (nodes, then ghosts).
+// Assembles, factorises and solves; x holds every unknown (nodes, then ghosts). Without
+// keep_data the problem at the nodes (System::data, for a second assembly) is released
+// before the linear solver is set up.
 bool solve_system(const core::PointCloud& cloud, const Problem& problem, const SolverOptions& options, SolveSummary& s, System& sys,
-                  std::unique_ptr<detail::LinearSolver>& linear, Eigen::VectorXd& x) {
+                  std::unique_ptr<detail::LinearSolver>& linear, Eigen::VectorXd& x, bool keep_data) {
   s.ranks = processes().size;
   if (!assemble(cloud, problem, options, s, sys, false)) return false;
   if (options.collocation == Collocation::LeastSquares) {
@@ -847,6 +849,7 @@ bool solve_system(const core::PointCloud& cloud, const Problem& problem, const S
     s.collocation_rows = static_cast<std::size_t>(sys.ls->B.rows());
     return true;
   }
+  if (!keep_data) sys.data = NodeData();
   linear = detail::make_linear_solver(options, static_cast<std::size_t>(sys.n_unknowns), sys.part.size);
   if (!linear->factorize(sys.A, sys.part, options, s)) return false;  // PETSc's releases sys.A
   return linear->solve(sys.rhs, x, s);
@@ -866,7 +869,7 @@ Solution solve(const core::PointCloud& cloud, const Problem& problem, const Solv
   System sys;
   std::unique_ptr<detail::LinearSolver> linear;
   Eigen::VectorXd x;
-  out.summary.converged = solve_system(cloud, problem, options, out.summary, sys, linear, x);
+  out.summary.converged = solve_system(cloud, problem, options, out.summary, sys, linear, x, false);
   out.u = node_values(x, cloud.size());
   return out;
 }
@@ -878,7 +881,7 @@ EstimatedSolution solve_and_estimate(const core::PointCloud& cloud, const Proble
   std::unique_ptr<detail::LinearSolver> linear;
   Eigen::VectorXd x;
   SolveSummary& s = out.solution.summary;
-  s.converged = solve_system(cloud, problem, options, s, sys, linear, x);
+  s.converged = solve_system(cloud, problem, options, s, sys, linear, x, true);
   out.solution.u = node_values(x, cloud.size());
   if (!s.converged) return out;
   // Defect correction: the higher-order operator L3 applied to uh gives the defect
