@@ -28,6 +28,28 @@ int PointIndex::leaf_for(const Vec2& p) const {
   return index;
 }
 
+void PointIndex::mark_changed(const Vec2& p) {
+  int index = 0;
+  nodes_[0].changed = version_;
+  while (nodes_[index].first_child >= 0) {
+    index = nodes_[index].first_child + quadrant(nodes_[index].box, p);
+    nodes_[index].changed = version_;
+  }
+}
+
+bool PointIndex::changed_since(const Box2& box, std::uint64_t v) const {
+  int stack[128];
+  int top = 0;
+  stack[top++] = 0;
+  while (top > 0) {
+    const Node& node = nodes_[stack[--top]];
+    if (node.changed <= v || !node.box.overlaps(box)) continue;
+    if (node.first_child < 0) return true;
+    for (int k = 0; k < 4; ++k) stack[top++] = node.first_child + k;
+  }
+  return false;
+}
+
 void PointIndex::split(int node_index) {
   const Box2 box = nodes_[node_index].box;
   const Vec2 mid = 0.5 * (box.lo + box.hi);
@@ -37,6 +59,7 @@ void PointIndex::split(int node_index) {
     child.box.lo = Vec2((k & 1) ? mid.x() : box.lo.x(), (k & 2) ? mid.y() : box.lo.y());
     child.box.hi = Vec2((k & 1) ? box.hi.x() : mid.x(), (k & 2) ? box.hi.y() : mid.y());
     child.depth = nodes_[node_index].depth + 1;
+    child.changed = version_;
     nodes_.push_back(std::move(child));
   }
   Node& node = nodes_[node_index];
@@ -48,6 +71,7 @@ void PointIndex::split(int node_index) {
 }
 
 void PointIndex::insert(int id, const Vec2& p) {
+  ++version_;
   int leaf = leaf_for(p);
   nodes_[leaf].entries.push_back({p, id});
   ++size_;
@@ -55,6 +79,7 @@ void PointIndex::insert(int id, const Vec2& p) {
     split(leaf);
     leaf = leaf_for(p);
   }
+  mark_changed(p);
 }
 
 void PointIndex::remove(int id, const Vec2& p) {
@@ -64,6 +89,8 @@ void PointIndex::remove(int id, const Vec2& p) {
       leaf.entries[i] = leaf.entries.back();
       leaf.entries.pop_back();
       --size_;
+      ++version_;
+      mark_changed(p);
       return;
     }
   }

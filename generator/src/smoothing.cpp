@@ -7,6 +7,11 @@
 // >= 0.5 from the boundary and pair distance >= 0.5 from every node), and a move shorter
 // than 1e-3 metric units is not made. Sweeps visit nodes in
 // id order and move them at once (Gauss-Seidel), so the result is deterministic.
+// A node's test reads only the boundary (fixed), the metric field, and the nodes that the
+// node index returns for the query boxes around p and its candidate; when no node inside
+// those boxes moved since the node was last tested (the index says so), the test would
+// repeat its outcome, not to move, and is skipped: the same clouds, and the later sweeps
+// test only the nodes near the ones that moved.
 #include "mfp/generator/connectivity.hpp"
 #include "phases.hpp"
 
@@ -17,12 +22,26 @@ std::size_t smooth_points(WorkCloud& cloud, double r, int sweeps, double min_dis
   std::vector<int> neighbours;
   std::vector<double> lengths;
   const int n = static_cast<int>(cloud.size());
+  const int first = static_cast<int>(cloud.boundary_count());
+  // Per interior node: the index's version when it was last tested (none yet) and the
+  // boxes that test read.
+  constexpr std::uint64_t kNever = ~std::uint64_t{0};
+  std::vector<std::uint64_t> tested(static_cast<std::size_t>(std::max(0, n - first)), kNever);
+  std::vector<core::Box2> read(tested.size());
+  auto query_box = [](const Vec2& c, const Metric2& m, double radius) {
+    const Vec2 half = m.ellipse_half_widths(radius);
+    return core::Box2::around(c, half.x(), half.y());
+  };
   for (int sweep = 0; sweep < sweeps; ++sweep) {
     std::size_t sweep_moves = 0;
-    for (int p = static_cast<int>(cloud.boundary_count()); p < n; ++p) {
+    for (int p = first; p < n; ++p) {
       if (!cloud.alive(p)) continue;
+      const auto k = static_cast<std::size_t>(p - first);
+      if (tested[k] != kNever && !cloud.index_changed_since(read[k], tested[k])) continue;
+      tested[k] = cloud.index_version();
       const Vec2 pp = cloud.pos(p);
       const Metric2 mp = cloud.metric(p);
+      read[k] = query_box(pp, mp, r);
       neighbours.clear();
       cloud.for_each_in_ellipse(pp, mp, r, p, [&](int q) {
         if (cloud.visible(p, q)) neighbours.push_back(q);
@@ -37,7 +56,10 @@ std::size_t smooth_points(WorkCloud& cloud, double r, int sweeps, double min_dis
       // A node already at its ideal place stays (moves under 1e-3 metric units are skipped).
       if (mp.distance(pp, target) < 1e-3 || !cloud.can_reach(p, target)) continue;
       const Metric2 mt = cloud.field().at(target);
-      if (!cloud.clear_of_boundary(target, mt, 0.5) || !cloud.clear_of_nodes(target, mt, min_distance, p)) continue;
+      if (!cloud.clear_of_boundary(target, mt, 0.5)) continue;
+      read[k].extend(query_box(target, mt, 2.0 * min_distance));  // clear_of_nodes' query
+      read[k].extend(query_box(target, mt, r));                   // local_quality's
+      if (!cloud.clear_of_nodes(target, mt, min_distance, p)) continue;
       // alpha(r, p) where p stands: its neighbours above are exactly the nodes that
       // local_quality would find (the same query, the same visibility test, in the same order).
       lengths.clear();

@@ -55,6 +55,11 @@ class WorkCloud {
   // Every alive node other than `ignore` is at pair distance >= limit (limit <= 1) from p.
   bool clear_of_nodes(const Vec2& p, const Metric2& m, double limit, int ignore = -1) const;
 
+  // The node index's version and whether its nodes inside `box` (their set or their order)
+  // changed after version v: core::PointIndex::changed_since.
+  std::uint64_t index_version() const { return index_.version(); }
+  bool index_changed_since(const core::Box2& box, std::uint64_t v) const { return index_.changed_since(box, v); }
+
   // Calls f(id) for every alive node q != self with l(m, p, q) <= r.
   template <class F>
   void for_each_in_ellipse(const Vec2& p, const Metric2& m, double r, int self, F&& f) const {

@@ -85,5 +85,58 @@ TEST(PointIndex, EllipseQueriesMatchBruteForceAndTheBoxOrder) {
   EXPECT_EQ(seen, 3);
 }
 
+// changed_since is what lets smoothing skip a node's test: a box it calls unchanged since a
+// version returns the same points in the same order as then; a box holding a point that
+// moved since is changed; and most small boxes away from the moves stay unchanged.
+TEST(PointIndex, ABoxUnchangedSinceAVersionQueriesAsItDidThen) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  Box2 bounds;
+  bounds.extend(Vec2(0, 0));
+  bounds.extend(Vec2(1, 1));
+  PointIndex index(bounds, 8);
+  std::vector<Vec2> pts;
+  for (int k = 0; k < 20000; ++k) {
+    pts.emplace_back(std::pow(u(rng), 2.0), u(rng));
+    index.insert(k, pts.back());
+  }
+  auto ordered = [&](const Box2& box) {
+    std::vector<int> ids;
+    index.query_box(box, [&](int id, const Vec2&) { ids.push_back(id); });
+    return ids;
+  };
+  std::vector<Box2> boxes;
+  std::vector<std::vector<int>> before;
+  for (int q = 0; q < 400; ++q) {
+    boxes.push_back(Box2::around(Vec2(u(rng), u(rng)), 0.02 * u(rng), 0.02 * u(rng)));
+    before.push_back(ordered(boxes.back()));
+  }
+  const std::uint64_t v = index.version();
+  EXPECT_FALSE(index.changed_since(boxes[0], v));
+  // Moves of a few points by a small step: some leave their leaf, some split a leaf.
+  std::vector<Vec2> touched;
+  for (int k = 0; k < 60; ++k) {
+    const int id = static_cast<int>(u(rng) * 20000.0) % 20000;
+    touched.push_back(pts[id]);
+    index.remove(id, pts[id]);
+    pts[id] += Vec2(0.01 * (u(rng) - 0.5), 0.01 * (u(rng) - 0.5));
+    index.insert(id, pts[id]);
+    touched.push_back(pts[id]);
+  }
+  EXPECT_GT(index.version(), v);
+  int unchanged = 0;
+  for (std::size_t q = 0; q < boxes.size(); ++q) {
+    const bool holds_a_move = std::any_of(touched.begin(), touched.end(), [&](const Vec2& p) { return boxes[q].contains(p); });
+    if (holds_a_move) {
+      EXPECT_TRUE(index.changed_since(boxes[q], v)) << "box " << q;
+    }
+    if (!index.changed_since(boxes[q], v)) {
+      ++unchanged;
+      EXPECT_EQ(ordered(boxes[q]), before[q]) << "box " << q;
+    }
+  }
+  EXPECT_GT(unchanged, 200);
+}
+
 }  // namespace
 }  // namespace mfp::core

@@ -27,6 +27,13 @@ class PointIndex {
   void remove(int id, const Vec2& p);
   std::size_t size() const { return size_; }
 
+  // The count of changes so far: every insert and remove is one.
+  std::uint64_t version() const { return version_; }
+  // Whether some leaf that overlaps `box` has changed (an entry added or removed, or the
+  // leaf split) after version v. When it has not, every query whose box lies within `box`
+  // visits the same points in the same order as it did at version v.
+  bool changed_since(const Box2& box, std::uint64_t v) const;
+
   // Calls visit(id, position) for every stored point inside the closed box.
   template <class Visit>
   void query_box(const Box2& box, Visit&& visit) const {
@@ -102,15 +109,19 @@ class PointIndex {
     Box2 box;
     int first_child = -1;  // four children stored consecutively, or -1 for a leaf
     int depth = 0;
+    std::uint64_t changed = 0;  // the last version that changed this node's subtree
     std::vector<Entry> entries;
   };
   int leaf_for(const Vec2& p) const;
+  // Stamps the path from the root to p's leaf with the current version.
+  void mark_changed(const Vec2& p);
   void split(int node_index);
   static int quadrant(const Box2& box, const Vec2& p);
 
   std::vector<Node> nodes_;
   int bucket_size_;
   std::size_t size_ = 0;
+  std::uint64_t version_ = 0;
   static constexpr int kMaxDepth = 40;
 };
 
