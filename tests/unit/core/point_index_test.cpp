@@ -9,6 +9,25 @@
 namespace mfp::core {
 namespace {
 
+Box2 unit_square() {
+  Box2 bounds;
+  bounds.extend(Vec2(0, 0));
+  bounds.extend(Vec2(1, 1));
+  return bounds;
+}
+
+// n random points graded along one axis (squared coordinate), inserted with ids 0..n-1.
+std::vector<Vec2> insert_graded(PointIndex& index, std::mt19937& rng, int n, bool graded_in_x) {
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::vector<Vec2> pts;
+  for (int k = 0; k < n; ++k) {
+    const double a = u(rng), b = u(rng);
+    pts.push_back(graded_in_x ? Vec2(std::pow(a, 2.0), b) : Vec2(a, std::pow(b, 2.0)));
+    index.insert(k, pts.back());
+  }
+  return pts;
+}
+
 TEST(PointIndex, BoxQueriesMatchBruteForceUnderInsertAndRemove) {
   std::mt19937 rng(42);
   std::uniform_real_distribution<double> u(0.0, 1.0);
@@ -52,15 +71,8 @@ TEST(PointIndex, BoxQueriesMatchBruteForceUnderInsertAndRemove) {
 TEST(PointIndex, EllipseQueriesMatchBruteForceAndTheBoxOrder) {
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> u(0.0, 1.0);
-  Box2 bounds;
-  bounds.extend(Vec2(0, 0));
-  bounds.extend(Vec2(1, 1));
-  PointIndex index(bounds, 12);
-  std::vector<Vec2> pts;
-  for (int k = 0; k < 20000; ++k) {
-    pts.emplace_back(u(rng), std::pow(u(rng), 2.0));
-    index.insert(k, pts.back());
-  }
+  PointIndex index(unit_square(), 12);
+  const std::vector<Vec2> pts = insert_graded(index, rng, 20000, false);
   for (int q = 0; q < 200; ++q) {
     const Vec2 c(u(rng), u(rng));
     const double h2 = 1e-4 + 0.01 * u(rng), ratio = std::pow(10.0, 4.0 * u(rng));
@@ -91,15 +103,8 @@ TEST(PointIndex, EllipseQueriesMatchBruteForceAndTheBoxOrder) {
 TEST(PointIndex, ABoxUnchangedSinceAVersionQueriesAsItDidThen) {
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> u(0.0, 1.0);
-  Box2 bounds;
-  bounds.extend(Vec2(0, 0));
-  bounds.extend(Vec2(1, 1));
-  PointIndex index(bounds, 8);
-  std::vector<Vec2> pts;
-  for (int k = 0; k < 20000; ++k) {
-    pts.emplace_back(std::pow(u(rng), 2.0), u(rng));
-    index.insert(k, pts.back());
-  }
+  PointIndex index(unit_square(), 8);
+  std::vector<Vec2> pts = insert_graded(index, rng, 20000, true);
   auto ordered = [&](const Box2& box) {
     std::vector<int> ids;
     index.query_box(box, [&](int id, const Vec2&) { ids.push_back(id); });
