@@ -72,7 +72,7 @@ double condition_of(const Small& r, const Small& r_inverse) {
 
 }  // namespace
 
-WlsFit wls_fit(const std::vector<core::Vec2>& points, const core::Metric2& metric, int m, double width) {
+WlsFit wls_fit(const std::vector<core::Vec2>& points, const core::Metric2& metric, int m, double width, double enough) {
   const int n = static_cast<int>(points.size());
   const Eigen::Matrix2d L = metric.sqrt().matrix();
   WlsFit out;
@@ -134,8 +134,17 @@ WlsFit wls_fit(const std::vector<core::Vec2>& points, const core::Metric2& metri
   // The singular values of B are those of R.
   Small Rinv = Small::Identity(m, m);
   R.triangularView<Eigen::Upper>().solveInPlace(Rinv);
-  out.condition = condition_of(R, Rinv);
-  out.full_rank = out.condition < 1e13;
+  // ||R||_2 <= ||R||_F for each factor; the factor 1 + 1e-12 keeps the bound above the
+  // exact value as computed (whose rounding is a few eps relative) however close the two are.
+  constexpr double kFullRank = 1e13;
+  const double bound = R.norm() * Rinv.norm() * (1.0 + 1e-12);
+  if (bound <= enough && bound < kFullRank) {
+    out.condition = bound;
+    out.condition_bounded = true;
+  } else {
+    out.condition = condition_of(R, Rinv);
+  }
+  out.full_rank = out.condition < kFullRank;
   if (!out.full_rank) return out;
   // Coefficients a = R^-1 Q^T W^(1/2) u: row k of A is the weight vector of a_k (R^-1 upper
   // triangular).
@@ -149,11 +158,12 @@ WlsFit wls_fit(const std::vector<core::Vec2>& points, const core::Metric2& metri
   return out;
 }
 
-ShapeWeights wls_weights(const std::vector<core::Vec2>& points, const core::Metric2& metric, int m, double width) {
+ShapeWeights wls_weights(const std::vector<core::Vec2>& points, const core::Metric2& metric, int m, double width, double enough) {
   const int n = static_cast<int>(points.size());
-  const WlsFit fit = wls_fit(points, metric, m, width);
+  const WlsFit fit = wls_fit(points, metric, m, width, enough);
   ShapeWeights out;
   out.condition = fit.condition;
+  out.condition_bounded = fit.condition_bounded;
   out.full_rank = fit.full_rank;
   if (!out.full_rank) return out;
   const Eigen::MatrixXd& A = fit.coefficients;

@@ -372,12 +372,15 @@ class Assembly {
     repaired.assign(n_nodes, 0);
     full_rank.assign(n_nodes, 0);
     condition.assign(n_nodes, 0.0);
+    condition_bounded.assign(n_nodes, 0);
+    chosen_fit.assign(n_nodes, {0, 0.0});
     begin_rows(sys);
 #pragma omp parallel for schedule(dynamic, 256)
     for (int i = first; i < last; ++i) {
       choose_weights_at(i);
       full_rank[i] = weights[i].full_rank;
       condition[i] = weights[i].condition;
+      condition_bounded[i] = weights[i].condition_bounded;
       assemble_row(i, sys);
       weights[i] = ShapeWeights();
     }
@@ -398,13 +401,12 @@ class Assembly {
       s.stencils_enlarged += enlarged[i];
       s.stencils_reweighted += repaired[i] == 1;
       s.stencils_nonpositive += repaired[i] == 2;
-      if (full_rank[i]) {
-        s.max_condition = std::max(s.max_condition, condition[i]);
-      } else {
+      if (!full_rank[i]) {
         if (failed == 0) first_failed = i;
         ++failed;
       }
     }
+    s.max_condition = std::max(s.max_condition, exact_max_condition());
     // Over every process's rows (each process then reaches the same verdict).
     s.stencil_min = static_cast<int>(detail::min_across(smallest));
     s.stencil_max = static_cast<int>(-detail::min_across(-largest));
@@ -610,20 +612,16 @@ class Assembly {
     }
     ShapeWeights best;
     std::vector<int> best_stencil;
+    std::pair<int, double> best_fit{0, 0.0};  // the chosen fit's frame and weight width
     double best_centre = -INFINITY;
     bool done = false;
     // Attempts: the node's metric at growing sizes; then, for a node whose metric does not
     // match its neighbourhood, the isotropic metric of its actual spacing (the distance to
     // its 6th nearest node).
     for (int frame = 0; frame < 2 && !done; ++frame) {
-      core::Metric2 metric = builder->metric(i);
-      if (frame == 1) {
-        const std::vector<int> near = builder->build(i, 7, core::Metric2());
-        double far = 0.0;
-        for (int j : near) far = std::max(far, (in_frame(i, j) - in_frame(i, i)).norm());
-        if (!(far > 0.0)) break;
-        metric = core::Metric2::isotropic(far / std::sqrt(2.0));
-      }
+      const std::optional<core::Metric2> framed = frame_metric(i, frame);
+      if (!framed) break;
+      const core::Metric2 metric = *framed;
       int size = options.stencil_size;
       for (int attempt = 0; attempt < 4 && !done; ++attempt) {
         if (attempt > 0 || frame > 0) {
@@ -651,7 +649,9 @@ class Assembly {
         const std::vector<double> widths =
             options.weight_width > 0.0 ? std::vector<double>{options.weight_width} : std::vector<double>{0.15, 0.3, 0.5};
         for (double width : widths) {
-          ShapeWeights w = wls_weights(pts, metric, m, width);
+          // Only whether the condition is below max_condition matters here; the exact value
+          // is found afterwards where it can be the largest (exact_max_condition).
+          ShapeWeights w = wls_weights(pts, metric, m, width, options.max_condition);
           if (!w.full_rank || w.condition > options.max_condition) break;  // enlarge instead
           const double centre = laplace_centre(w);
           if (centre > 0.0) {
@@ -663,12 +663,14 @@ class Assembly {
               best_centre = centre;
               best = std::move(w);
               best_stencil = stencils[i];
+              best_fit = {frame, width};
             }
             positive = true;
           } else if (!positive && centre > best_centre) {
             best_centre = centre;
             best = std::move(w);
             best_stencil = stencils[i];
+            best_fit = {frame, width};
           }
         }
         if (positive) {
@@ -687,7 +689,42 @@ class Assembly {
     } else {
       weights[i] = std::move(best);
       stencils[i] = std::move(best_stencil);
+      chosen_fit[i] = best_fit;
     }
+  }
+
+  // The metric of a node's fits in attempt frame 0 (its own) or 1 (the isotropic metric of
+  // its actual spacing, the distance to its 6th nearest node); none when that is zero.
+  std::optional<core::Metric2> frame_metric(int i, int frame) const {
+    if (frame == 0) return builder->metric(i);
+    const std::vector<int> near = builder->build(i, 7, core::Metric2());
+    double far = 0.0;
+    for (int j : near) far = std::max(far, (in_frame(i, j) - in_frame(i, i)).norm());
+    if (!(far > 0.0)) return std::nullopt;
+    return core::Metric2::isotropic(far / std::sqrt(2.0));
+  }
+
+  // The largest exact condition over this process's full-rank rows. A row's fit may hold
+  // only a bound of its condition (wls_fit's `enough`); the rows are taken by falling
+  // bound, and a bounded one's exact value is computed again from its chosen fit until the
+  // next bound is no larger than the largest exact value found: no row left can exceed it.
+  double exact_max_condition() const {
+    double largest = 0.0;
+    std::vector<std::pair<double, int>> bounded;
+    for (int i = first; i < last; ++i) {
+      if (!full_rank[i]) continue;
+      if (condition_bounded[i]) bounded.emplace_back(condition[i], i);
+      else largest = std::max(largest, condition[i]);
+    }
+    std::sort(bounded.begin(), bounded.end(),
+              [](const auto& a, const auto& b) { return a.first > b.first || (a.first == b.first && a.second < b.second); });
+    for (const auto& [bound, i] : bounded) {
+      if (bound <= largest) break;
+      std::vector<Vec2> pts;
+      for (int j : stencils[i]) pts.push_back(in_frame(i, j));
+      largest = std::max(largest, wls_fit(pts, *frame_metric(i, chosen_fit[i].first), m, chosen_fit[i].second).condition);
+    }
+    return largest;
   }
 
   const core::PointCloud& cloud;
@@ -709,6 +746,8 @@ class Assembly {
   std::vector<ShapeWeights> weights;  // a node's, while its rows are assembled
   std::vector<char> enlarged, repaired, full_rank;
   std::vector<double> condition;
+  std::vector<char> condition_bounded;             // condition[i] is a bound only (ShapeWeights)
+  std::vector<std::pair<int, double>> chosen_fit;  // per row: the chosen fit's frame and weight width
   // The rows being assembled (begin_rows .. finish_rows).
   std::vector<std::vector<std::pair<int, double>>> rows;
   Eigen::VectorXd rhs;

@@ -140,6 +140,40 @@ TEST(ShapeFunctions, ConditionAndCoefficientsAreThoseOfTheSingularValueDecomposi
   }
 }
 
+// With `enough`, a fit whose bound ||R||_F ||R^-1||_F is at most enough holds that bound
+// (never below the exact condition, within a small multiple of it) and the same
+// coefficients; above enough it holds the exact condition, as without it.
+TEST(ShapeFunctions, TheConditionsBoundIsAboveItAndTakenOnlyUpToEnough) {
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  int bounded = 0, exact = 0;
+  for (int trial = 0; trial < 40; ++trial) {
+    const int m = trial % 2 == 0 ? 6 : 10;
+    const int n = m == 6 ? 12 : 20;
+    const double flat = std::pow(10.0, -0.5 * (trial % 5));
+    std::vector<Vec2> pts{Vec2(0.1, 0.4)};
+    while (static_cast<int>(pts.size()) < n) pts.push_back(pts[0] + 0.05 * Vec2(u(rng), flat * u(rng)));
+    const Metric2 metric = Metric2::isotropic(0.05);
+    const WlsFit plain = wls_fit(pts, metric, m, 0.3);
+    ASSERT_TRUE(plain.full_rank);
+    EXPECT_FALSE(plain.condition_bounded);
+    const double enough = 1e3;
+    const WlsFit fit = wls_fit(pts, metric, m, 0.3, enough);
+    EXPECT_EQ(fit.coefficients, plain.coefficients) << "trial " << trial;
+    if (fit.condition_bounded) {
+      ++bounded;
+      EXPECT_LE(fit.condition, enough);
+      EXPECT_GT(fit.condition, plain.condition) << "trial " << trial;
+      EXPECT_LT(fit.condition, m * plain.condition) << "trial " << trial;
+    } else {
+      ++exact;
+      EXPECT_EQ(fit.condition, plain.condition) << "trial " << trial;
+    }
+  }
+  EXPECT_GT(bounded, 5);
+  EXPECT_GT(exact, 5);
+}
+
 TEST(ShapeFunctions, CollinearStencilIsRankDeficient) {
   std::vector<Vec2> pts;
   for (int j = 0; j < 10; ++j) pts.emplace_back(0.1 * j, 0.0);

@@ -28,11 +28,14 @@ struct ShapeWeights {
   // weights(d, j): weight of stencil node j in derivative d at the centre.
   Eigen::Matrix<double, kDerivatives, Eigen::Dynamic> weights;
   double condition = 0.0;  // sigma_max / sigma_min of the scaled, weighted basis matrix
+  // condition holds only an upper bound of it, at most the caller's `enough` (WlsFit).
+  bool condition_bounded = false;
   bool full_rank = false;
 };
 
-// points[0] is the centre. basis_size is 6 (quadratic) or 10 (cubic).
-ShapeWeights wls_weights(const std::vector<core::Vec2>& points, const core::Metric2& metric, int basis_size, double width = 0.15);
+// points[0] is the centre. basis_size is 6 (quadratic) or 10 (cubic). `enough`: WlsFit.
+ShapeWeights wls_weights(const std::vector<core::Vec2>& points, const core::Metric2& metric, int basis_size, double width = 0.15,
+                         double enough = 0.0);
 
 // The fit behind wls_weights, for any basis up to quartic: coefficients(k, j) is the weight
 // of node j in the k-th coefficient of the polynomial in xi = L (x - x0), L = M^(1/2), the
@@ -41,9 +44,14 @@ ShapeWeights wls_weights(const std::vector<core::Vec2>& points, const core::Metr
 struct WlsFit {
   Eigen::MatrixXd coefficients;  // basis_size x stencil size (empty when not full rank)
   Eigen::Matrix2d L;             // M^(1/2)
+  // The 2-norm condition sigma_max / sigma_min of W^(1/2) P. When the cheap upper bound
+  // ||R||_F ||R^-1||_F (R of the QR factorisation) is at most `enough`, that bound is what
+  // condition holds (condition_bounded): a caller that only asks whether the condition is
+  // below `enough` needs no more, and the exact value costs two eigenvalue problems.
   double condition = 0.0;
+  bool condition_bounded = false;
   bool full_rank = false;
 };
-WlsFit wls_fit(const std::vector<core::Vec2>& points, const core::Metric2& metric, int basis_size, double width);
+WlsFit wls_fit(const std::vector<core::Vec2>& points, const core::Metric2& metric, int basis_size, double width, double enough = 0.0);
 
 }  // namespace mfp::solver
