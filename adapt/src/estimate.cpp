@@ -34,7 +34,7 @@ std::vector<Eigen::Matrix2d> recover_hessians(const core::PointCloud& cloud, con
                                               const std::vector<double>& u, int stencil_size) {
   std::vector<Eigen::Matrix2d> out(cloud.size(), Eigen::Matrix2d::Zero());
   fit_at_every_node(cloud, builder, stencil_size, [&](int i, const std::vector<int>& st, const std::vector<core::Vec2>& pts) {
-    const solver::ShapeWeights w = solver::wls_weights(pts, builder.metric(i), 10, 0.5);
+    const solver::ShapeWeights w = solver::wls_weights(pts, builder.metric(i), 10, 0.5, INFINITY);  // only full rank matters
     if (!w.full_rank) return false;
     double hxx = 0, hxy = 0, hyy = 0;
     for (std::size_t j = 0; j < st.size(); ++j) {
@@ -76,7 +76,7 @@ std::vector<CubicForm> recover_cubic_forms(const core::PointCloud& cloud, const 
                                            const std::vector<double>& u, int stencil_size) {
   std::vector<CubicForm> out(cloud.size());
   fit_at_every_node(cloud, builder, stencil_size, [&](int i, const std::vector<int>& st, const std::vector<core::Vec2>& pts) {
-    const solver::WlsFit fit = solver::wls_fit(pts, builder.metric(i), 15, 0.5);
+    const solver::WlsFit fit = solver::wls_fit(pts, builder.metric(i), 15, 0.5, INFINITY);  // only full rank matters
     if (!fit.full_rank) return false;
     out[i].L = fit.L;
     for (int k = 0; k < 9; ++k) {
