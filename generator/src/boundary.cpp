@@ -44,10 +44,28 @@ MetricLengthTable::MetricLengthTable(const NurbsCurve& curve, const core::Metric
     const int n = static_cast<int>(std::clamp(std::ceil(rough * samples_per_unit), 8.0, 2.0e5));
     for (int i = 0; i < n; ++i) {
       const double t0 = a + (b - a) * i / n, t1 = a + (b - a) * (i + 1) / n;
-      s_.push_back(s_.back() + gauss2(curve, field, t0, t1));
-      t_.push_back(i + 1 == n ? b : t1);
+      append(curve, field, t0, i + 1 == n ? b : t1, gauss2(curve, field, t0, t1), 0);
     }
   }
+}
+
+// The sub-interval [t0, t1] whose two-point Gauss length is `whole`: kept when the rule on
+// its two halves agrees within kTolerance metric units, else bisected. A metric that varies on a
+// scale far below the sampling (the fine spacing next to a refined corner, which the uniform
+// sub-intervals and their Gauss points straddle) then gets its length, and so its boundary
+// nodes; where the metric is resolved the table is the uniform one.
+void MetricLengthTable::append(const NurbsCurve& curve, const core::MetricField& field, double t0, double t1, double whole, int depth) {
+  constexpr double kTolerance = 0.01;
+  constexpr int kMaxDepth = 48;
+  const double mid = 0.5 * (t0 + t1);
+  const double left = gauss2(curve, field, t0, mid), right = gauss2(curve, field, mid, t1);
+  if (depth >= kMaxDepth || !(mid > t0 && mid < t1) || std::abs(left + right - whole) <= kTolerance) {
+    s_.push_back(s_.back() + whole);
+    t_.push_back(t1);
+    return;
+  }
+  append(curve, field, t0, mid, left, depth + 1);
+  append(curve, field, mid, t1, right, depth + 1);
 }
 
 double MetricLengthTable::parameter_at(double s) const {

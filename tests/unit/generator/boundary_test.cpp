@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -60,6 +61,34 @@ TEST(Boundary, ADigitisedOutlineGetsTheNodesOfItsMetricNotOneNodePerVertex) {
     EXPECT_NEAR((b.cloud.uv[i] - Vec2(0.5, 0.5)).norm(), 0.4, 1e-5);  // on the polygon (sagitta 2e-9)
   }
   EXPECT_EQ(control, 1u);
+}
+
+// A spacing refined far below the curve's sampling at one end, h = 0.05 x + 1e-5 on the
+// unit segment (as next to an adapted corner: 1e-5 at the end, 0.05 at the other): the cuts
+// follow the exact metric length, 20 ln(1 + 0.05 x / 1e-5), both over the whole segment
+// (170.3) and over its first 1e-3, which a sampling of the whole segment straddles (35.8).
+TEST(Boundary, ASpacingRefinedFarBelowTheSamplingAtACurvesEndGetsItsNodes) {
+  class CornerField final : public core::MetricField {
+   public:
+    core::Metric2 at(const Vec2& p) const override { return core::Metric2::isotropic(0.05 * std::abs(p.x()) + 1e-5); }
+  };
+  const CornerField field;
+  const NurbsCurve line = NurbsCurve::line({0, 0}, {1, 0});
+  const std::vector<double> t = cut_by_metric_length(line, field, 1, {}, "line", 100000);
+  const auto length_to = [](double x) { return 20.0 * std::log(1.0 + 0.05 * x / 1e-5); };
+  EXPECT_NEAR(static_cast<double>(t.size() + 1), length_to(1.0), 1.0);
+  const auto near_end = std::count_if(t.begin(), t.end(), [&](double ti) { return line.point(ti).x() < 1e-3; });
+  EXPECT_NEAR(static_cast<double>(near_end), length_to(1e-3), 1.5);
+  // No segment is much longer than one metric unit (inside a kept sub-interval the nodes are
+  // spaced linearly in the parameter: up to 1.31 next to the end, where 1/h doubles over one).
+  std::vector<double> cuts{0.0};
+  cuts.insert(cuts.end(), t.begin(), t.end());
+  cuts.push_back(1.0);
+  for (std::size_t k = 0; k + 1 < cuts.size(); ++k) {
+    const double length = length_to(line.point(cuts[k + 1]).x()) - length_to(line.point(cuts[k]).x());
+    EXPECT_GT(length, 0.7) << "segment " << k;
+    EXPECT_LT(length, 1.4) << "segment " << k;
+  }
 }
 
 TEST(Boundary, ControlPointsComeFirstAndSegmentsHaveEqualMetricLength) {
