@@ -57,9 +57,14 @@ MetricLengthTable::MetricLengthTable(const NurbsCurve& curve, const core::Metric
 void MetricLengthTable::append(const NurbsCurve& curve, const core::MetricField& field, double t0, double t1, double whole, int depth) {
   constexpr double kTolerance = 0.01;
   constexpr int kMaxDepth = 48;
+  // At most this many sub-intervals per table, so that a metric that never settles (noise
+  // at every scale) costs a bounded amount; a non-finite length is kept as it is (the
+  // caller refuses it).
+  constexpr std::size_t kMaxEntries = 1u << 22;
   const double mid = 0.5 * (t0 + t1);
   const double left = gauss2(curve, field, t0, mid), right = gauss2(curve, field, mid, t1);
-  if (depth >= kMaxDepth || !(mid > t0 && mid < t1) || std::abs(left + right - whole) <= kTolerance) {
+  const double change = std::abs(left + right - whole);
+  if (depth >= kMaxDepth || !(mid > t0 && mid < t1) || !std::isfinite(change) || change <= kTolerance || s_.size() >= kMaxEntries) {
     s_.push_back(s_.back() + whole);
     t_.push_back(t1);
     return;

@@ -91,6 +91,20 @@ TEST(Boundary, ASpacingRefinedFarBelowTheSamplingAtACurvesEndGetsItsNodes) {
   }
 }
 
+// A metric whose length is not finite on part of a curve is refused at once (the bisection
+// of the length table does not chase it).
+TEST(Boundary, AMetricLengthThatIsNotFiniteIsRefusedWithoutBisectingForever) {
+  class HalfInfinite final : public core::MetricField {
+   public:
+    core::Metric2 at(const Vec2& p) const override {
+      const double h = p.x() < 0.5 ? 0.0 : 0.01;  // an infinite length along x
+      return core::Metric2(1.0 / (h * h), 0.0, 1e4);
+    }
+  };
+  const HalfInfinite field;
+  EXPECT_THROW(cut_by_metric_length(NurbsCurve::line({0, 0}, {1, 0}), field, 1, {}, "line", 100000), core::InputError);
+}
+
 TEST(Boundary, ControlPointsComeFirstAndSegmentsHaveEqualMetricLength) {
   const Domain d = plate_with_crack();
   const GradedField field;
