@@ -15,6 +15,7 @@ using core::NodeKind;
 namespace {
 constexpr double kGauss = 0.57735026918962576451;  // 1/sqrt(3)
 constexpr double kCrackOffset = 1e-4;              // metric units off the crack line
+constexpr int kMaxSplits = 256;                    // bisections of one sub-interval of a length table
 
 double integrand(const NurbsCurve& curve, const core::MetricField& field, double t) {
   Vec2 c, d1;
@@ -44,7 +45,8 @@ MetricLengthTable::MetricLengthTable(const NurbsCurve& curve, const core::Metric
     const int n = static_cast<int>(std::clamp(std::ceil(rough * samples_per_unit), 8.0, 2.0e5));
     for (int i = 0; i < n; ++i) {
       const double t0 = a + (b - a) * i / n, t1 = a + (b - a) * (i + 1) / n;
-      append(curve, field, t0, i + 1 == n ? b : t1, gauss2(curve, field, t0, t1), 0);
+      int budget = kMaxSplits;
+      append(curve, field, t0, i + 1 == n ? b : t1, gauss2(curve, field, t0, t1), 0, budget);
     }
   }
 }
@@ -54,23 +56,25 @@ MetricLengthTable::MetricLengthTable(const NurbsCurve& curve, const core::Metric
 // scale far below the sampling (the fine spacing next to a refined corner, which the uniform
 // sub-intervals and their Gauss points straddle) then gets its length, and so its boundary
 // nodes; where the metric is resolved the table is the uniform one.
-void MetricLengthTable::append(const NurbsCurve& curve, const core::MetricField& field, double t0, double t1, double whole, int depth) {
+// Each uniform sub-interval is split at most `budget` (kMaxSplits) times, so that a metric
+// that never settles (noise at every scale) costs a bounded multiple of the uniform table;
+// a refined corner takes about two splits per halving of the scale. A non-finite length is
+// kept as it is (the caller refuses it).
+void MetricLengthTable::append(const NurbsCurve& curve, const core::MetricField& field, double t0, double t1, double whole, int depth,
+                               int& budget) {
   constexpr double kTolerance = 0.01;
   constexpr int kMaxDepth = 48;
-  // At most this many sub-intervals per table, so that a metric that never settles (noise
-  // at every scale) costs a bounded amount; a non-finite length is kept as it is (the
-  // caller refuses it).
-  constexpr std::size_t kMaxEntries = 1u << 22;
   const double mid = 0.5 * (t0 + t1);
   const double left = gauss2(curve, field, t0, mid), right = gauss2(curve, field, mid, t1);
   const double change = std::abs(left + right - whole);
-  if (depth >= kMaxDepth || !(mid > t0 && mid < t1) || !std::isfinite(change) || change <= kTolerance || s_.size() >= kMaxEntries) {
+  if (depth >= kMaxDepth || budget <= 0 || !(mid > t0 && mid < t1) || !std::isfinite(change) || change <= kTolerance) {
     s_.push_back(s_.back() + whole);
     t_.push_back(t1);
     return;
   }
-  append(curve, field, t0, mid, left, depth + 1);
-  append(curve, field, mid, t1, right, depth + 1);
+  --budget;
+  append(curve, field, t0, mid, left, depth + 1, budget);
+  append(curve, field, mid, t1, right, depth + 1, budget);
 }
 
 double MetricLengthTable::parameter_at(double s) const {

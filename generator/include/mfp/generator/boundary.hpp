@@ -30,7 +30,7 @@ class MetricLengthTable {
   double parameter_at(double s) const;
 
  private:
-  void append(const NurbsCurve& curve, const core::MetricField& field, double t0, double t1, double whole, int depth);
+  void append(const NurbsCurve& curve, const core::MetricField& field, double t0, double t1, double whole, int depth, int& budget);
   std::vector<double> t_;
   std::vector<double> s_;
 };
