@@ -136,7 +136,7 @@ TEST(Benchmarks, PeakReachesOneThousandthWithAQuarterOfTheUniformPoints) {
 
 // lshape: the adaptive max error falls at least as N^-0.8 over the last four levels, the
 // uniform baseline about as N^-1/3, and the report shows both runs.
-TEST(Benchmarks, LshapeAdaptiveErrorFallsAtLeastAsPointsToTheMinus08) {
+TEST(Benchmarks, LshapeAdaptiveErrorFallsAtLeastAsPointsToTheMinus12) {
   const auto dir = test::temp_dir("bench-lshape");
   const std::string c = test::source_path("cases/benchmarks/lshape.yaml");
   const auto a = adapt_table(c, dir / "run", dir, " --baseline");
@@ -145,7 +145,11 @@ TEST(Benchmarks, LshapeAdaptiveErrorFallsAtLeastAsPointsToTheMinus08) {
   const double adaptive_rate = rate(a, 4), uniform_rate = rate(u, u.size() - 1);
   RecordProperty("adaptive_rate", std::to_string(adaptive_rate));
   RecordProperty("uniform_rate", std::to_string(uniform_rate));
-  EXPECT_GE(adaptive_rate, 0.8);
+  // With the corner's boundary nodes resolved (docs/adapt.md, "The corner's boundary
+  // nodes"): over 12 placements (the level-0 spacing moved by 1e-7 relative) the rate was
+  // 1.40-1.59 and the final err_max 2.5e-5 to 3.1e-5; before, 6.5e-5 on this case.
+  EXPECT_GE(adaptive_rate, 1.2);
+  EXPECT_LT(a.back().err_max, 4e-5);
   EXPECT_GT(uniform_rate, 0.25);
   EXPECT_LT(uniform_rate, 0.45);
   expect_effectivity_in_range(a, "lshape");
