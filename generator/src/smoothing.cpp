@@ -28,10 +28,6 @@ std::size_t smooth_points(WorkCloud& cloud, double r, int sweeps, double min_dis
   constexpr std::uint64_t kNever = ~std::uint64_t{0};
   std::vector<std::uint64_t> tested(static_cast<std::size_t>(std::max(0, n - first)), kNever);
   std::vector<core::Box2> read(tested.size());
-  auto query_box = [](const Vec2& c, const Metric2& m, double radius) {
-    const Vec2 half = m.ellipse_half_widths(radius);
-    return core::Box2::around(c, half.x(), half.y());
-  };
   for (int sweep = 0; sweep < sweeps; ++sweep) {
     std::size_t sweep_moves = 0;
     for (int p = first; p < n; ++p) {
@@ -41,7 +37,7 @@ std::size_t smooth_points(WorkCloud& cloud, double r, int sweeps, double min_dis
       tested[k] = cloud.index_version();
       const Vec2 pp = cloud.pos(p);
       const Metric2 mp = cloud.metric(p);
-      read[k] = query_box(pp, mp, r);
+      read[k] = core::PointIndex::ellipse_box(pp, mp, r);
       neighbours.clear();
       cloud.for_each_in_ellipse(pp, mp, r, p, [&](int q) {
         if (cloud.visible(p, q)) neighbours.push_back(q);
@@ -57,8 +53,8 @@ std::size_t smooth_points(WorkCloud& cloud, double r, int sweeps, double min_dis
       if (mp.distance(pp, target) < 1e-3 || !cloud.can_reach(p, target)) continue;
       const Metric2 mt = cloud.field().at(target);
       if (!cloud.clear_of_boundary(target, mt, 0.5)) continue;
-      read[k].extend(query_box(target, mt, 2.0 * min_distance));  // clear_of_nodes' query
-      read[k].extend(query_box(target, mt, r));                   // local_quality's
+      read[k].extend(core::PointIndex::ellipse_box(target, mt, 2.0 * min_distance));  // clear_of_nodes' query
+      read[k].extend(core::PointIndex::ellipse_box(target, mt, r));                   // local_quality's
       if (!cloud.clear_of_nodes(target, mt, min_distance, p)) continue;
       // alpha(r, p) where p stands: its neighbours above are exactly the nodes that
       // local_quality would find (the same query, the same visibility test, in the same order).

@@ -53,6 +53,13 @@ class PointIndex {
   // Calls visit(id, position) for every stored point q with (q - c)^T M (q - c) <= r^2, in
   // the same order as query_box over the ellipse's bounding box would, and stops as soon as
   // visit returns false (returns false then).
+  // The bounding box of the ellipse (q - c)^T M (q - c) <= r^2: the box an ellipse query
+  // traverses (changed_since over it tells whether that query's answer can have changed).
+  static Box2 ellipse_box(const Vec2& c, const Metric2& m, double r) {
+    const Vec2 half = m.ellipse_half_widths(r);
+    return Box2::around(c, half.x(), half.y());
+  }
+
   template <class Visit>
   bool query_ellipse_until(const Vec2& c, const Metric2& m, double r, Visit&& visit) const {
     const double r2 = r * r;
@@ -62,7 +69,7 @@ class PointIndex {
     // box test is as selective and cheaper.
     const bool thin = 4.0 * half.x() * half.y() * std::sqrt(m.det()) > 2.0 * std::numbers::pi * r2;
     return traverse(
-        Box2::around(c, half.x(), half.y()),
+        ellipse_box(c, m, r),
         // The slack keeps a point on the ellipse itself despite rounding in the cell's bound.
         [&](const Box2& cell) { return !thin || min_over_box(m, c, cell) <= r2 * (1.0 + 1e-9); },
         [&](const Vec2& p) { return m.length_squared(p - c) <= r2; }, visit);
