@@ -17,4 +17,15 @@ inline generator::Domain unit_square() {
   return generator::Domain::build(g);
 }
 
+// The unit disc (one circle).
+inline generator::Domain unit_disc() {
+  generator::Geometry g;
+  generator::Curve c;
+  c.id = "circle";
+  c.pieces.push_back(generator::NurbsCurve::circle({0, 0}, 1.0));
+  g.curves.push_back(c);
+  g.loops.push_back({{0, false, {}}});
+  return generator::Domain::build(g);
+}
+
 }  // namespace mfp::bench

@@ -4,7 +4,8 @@
 // Each run reports points, points per second and seconds per phase as counters.
 // Cases: isotropic uniform, anisotropic (stretching 10, rotated 30 degrees), and graded
 // isotropic h = c (0.5 + x) (the spacing of the Medusa comparison, with c scaled to the
-// requested size; c = 0.00109 gives about 1e6 points).
+// requested size; c = 0.00109 gives about 1e6 points), and a thin layer along the unit
+// circle against its isotropic twin (the cost of offsetting per point at stretch 100).
 #include "mfp/generator/generator.hpp"
 #include "mfp/generator/surface_model.hpp"
 
@@ -31,6 +32,23 @@ class Graded final : public mfp::core::MetricField {
   double c_;
 };
 
+// A layer along the unit circle: normal spacing hn = c min(1, 1e-2 + s) with s = 1 - r the
+// distance from the circle; along the circles ht = c in the thin layer (stretch 100 at the
+// circle, falling to 1 at s = 0.99), ht = hn in the isotropic twin.
+class Ring final : public mfp::core::MetricField {
+ public:
+  Ring(double c, bool thin) : c_(c), thin_(thin) {}
+  Metric2 at(const Vec2& p) const override {
+    const double hn = c_ * std::min(1.0, 1e-2 + std::max(0.0, 1.0 - p.norm()));
+    return Metric2::from_spacing(thin_ ? c_ : hn, hn, std::atan2(p.y(), p.x()) + 0.5 * std::numbers::pi);
+  }
+  bool thread_safe() const override { return true; }
+
+ private:
+  double c_;
+  bool thin_;
+};
+
 // Runs make() once per iteration and reports points, rate, quality and seconds per phase.
 template <class Make>
 void measure(benchmark::State& state, Make make) {
@@ -47,7 +65,10 @@ void measure(benchmark::State& state, Make make) {
   state.counters["points_per_s"] = benchmark::Counter(n * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
   state.counters["alpha_1.1"] = summary.final_pass().quality.alpha_r;
   state.counters["nc_2_6"] = summary.final_pass().quality.fraction_nc_2_6;
-  for (const auto& [phase, seconds] : summary.final_pass().times.phases) state.counters["s_" + phase] = seconds;
+  for (const auto& [phase, seconds] : summary.final_pass().times.phases) {
+    state.counters["s_" + phase] = seconds;
+    if (phase == "offsetting") state.counters["us_offsetting_per_point"] = 1e6 * seconds / n;
+  }
 }
 
 gen::GeneratorOptions bench_options() {
@@ -78,6 +99,20 @@ void GradedIsotropic(benchmark::State& state) {
   run(state, Graded(c));
 }
 
+// The thin layer and its isotropic twin at about the same number of points: N = int 2 pi r
+// dr / (ht hn) = (2 pi / c^2) (1.01 ln 101 - 1) for the layer, (2 pi / c^2) (1.01 (100 -
+// 1 / 1.01) - ln 101) for the twin.
+void ThinLayer(benchmark::State& state) {
+  const double c = std::sqrt(2.0 * std::numbers::pi * (1.01 * std::log(101.0) - 1.0) / static_cast<double>(state.range(0)));
+  measure(state, [&] { return gen::generate(mfp::bench::unit_disc(), Ring(c, true), bench_options()); });
+}
+
+void ThinLayerIsotropicTwin(benchmark::State& state) {
+  const double c =
+      std::sqrt(2.0 * std::numbers::pi * (1.01 * (100.0 - 1.0 / 1.01) - std::log(101.0)) / static_cast<double>(state.range(0)));
+  measure(state, [&] { return gen::generate(mfp::bench::unit_disc(), Ring(c, false), bench_options()); });
+}
+
 // The hemisphere of cases/paper/hemisphere.yaml (a pole through the secondary map and a
 // seam used twice) with uniform 3D spacing h: N = 2 pi / h^2.
 void Hemisphere(benchmark::State& state) {
@@ -106,6 +141,8 @@ void Hemisphere(benchmark::State& state) {
 BENCHMARK(Isotropic)->Arg(10'000)->Arg(100'000)->Arg(1'000'000)->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK(Anisotropic)->Arg(10'000)->Arg(100'000)->Arg(1'000'000)->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK(GradedIsotropic)->Arg(10'000)->Arg(100'000)->Arg(1'000'000)->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK(ThinLayer)->Arg(100'000)->Arg(1'000'000)->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK(ThinLayerIsotropicTwin)->Arg(100'000)->Arg(1'000'000)->Unit(benchmark::kMillisecond)->Iterations(1);
 
 }  // namespace
 
