@@ -3,6 +3,7 @@
 
 #include "mfp/core/error.hpp"
 #include "mfp/io/run_folder.hpp"
+#include "mfp/io/triangulate.hpp"
 #include "mfp/io/writers.hpp"
 #include "mfp/solver/processes.hpp"
 #include "mfp/solver/solver.hpp"
@@ -88,10 +89,11 @@ int run_solve(const std::string& path, const std::string& out_dir) {
                   norms.rms_rel);
     }
     io::OutputSet out(dir);
-    io::add_cloud_files(out, result, c.name + ": " + std::to_string(result.cloud.size()) + " points", columns, "solution.vtu");
+    const std::vector<std::array<int, 3>> triangles = io::triangulate_cloud(result.cloud, result.boundary);
+    io::add_cloud_files(out, result, c.name + ": " + std::to_string(result.cloud.size()) + " points", columns, "solution.vtu", &triangles);
     nlohmann::json summary;
     summary["case"] = c.name;
-    summary["generator"] = io::generator_summary_json(result, c.name);
+    summary["generator"] = io::generator_summary_json(result, c.name, {}, &triangles);
     summary["solve"] = io::solve_summary_json(sol.summary, exact.empty() ? nullptr : &norms);
     out.add("summary.json", summary.dump(2) + "\n");
     lock.commit(out);
@@ -108,8 +110,9 @@ Generated generate_and_write(const io::Case& c, const std::string& dir) {
   std::string title = c.name + ": " + std::to_string(r.cloud.size()) + " points";
   if (g.surface) title += ", " + std::to_string(g.patches.size()) + " patches";
   io::OutputSet out(dir);
-  io::add_cloud_files(out, r, title);
-  out.add("summary.json", io::generator_summary_json(r, c.name, g.patches).dump(2) + "\n");
+  const std::vector<std::array<int, 3>> triangles = io::triangulate_cloud(r.cloud, r.boundary);
+  io::add_cloud_files(out, r, title, {}, "cloud.vtu", &triangles);
+  out.add("summary.json", io::generator_summary_json(r, c.name, g.patches, &triangles).dump(2) + "\n");
   lock.commit(out);
   for (const auto& p : g.patches)
     spdlog::info("patch {}: {} nodes ({} interior), alpha_1.1 {:.3f}, NC in [2,6] {:.1f}%, {:.2f} s", p.id, p.nodes, p.interior,

@@ -86,6 +86,12 @@ TEST(Cli, GenerateWritesTheDocumentedFiles) {
   EXPECT_LE(closest, summary.at("quality").at("nearest_p01").get<double>());
   EXPECT_GT(mean, 0.8);
   EXPECT_LT(mean, 1.1);
+  // The covering radius: no point of the domain farther than about one spacing from a node,
+  // and never less than half the closest pair; the mesh ratio is their quotient.
+  const double covering = summary.at("quality").at("covering_radius").get<double>();
+  EXPECT_GT(covering, 0.5 * closest);
+  EXPECT_LT(covering, 1.2);
+  EXPECT_NEAR(summary.at("quality").at("mesh_ratio").get<double>(), covering / closest, 1e-12);
 }
 
 // A metric need only be defined on the domain: h = 0.02 + 0.05 sqrt(x) on the unit square

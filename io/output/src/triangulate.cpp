@@ -1,12 +1,17 @@
 #include "mfp/io/triangulate.hpp"
 
+#include "mfp/core/point_index.hpp"
+
 #include <CGAL/Constrained_Delaunay_triangulation_2.h>
 #include <CGAL/Constrained_triangulation_face_base_2.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Triangulation_face_base_with_info_2.h>
 #include <CGAL/Triangulation_vertex_base_with_info_2.h>
 
+#include <algorithm>
+#include <cmath>
 #include <deque>
+#include <limits>
 
 namespace mfp::io {
 
@@ -84,6 +89,93 @@ std::vector<std::array<int, 3>> triangulate_cloud(const core::PointCloud& cloud,
     out.push_back({a, b, c});               // CGAL's faces are counter-clockwise
   }
   return out;
+}
+
+namespace {
+
+// Candidate points of the largest gap in the triangle abc (plane, Euclidean): the nearest
+// of a, b, c is the least of three convex distances, so the largest distance from a point
+// of the triangle to its nearest vertex is where two or three of them are equal: at the
+// circumcentre when it lies in the triangle, else at a point of an edge on a perpendicular
+// bisector. The circumcentre comes first, also when it lies outside (a Voronoi vertex of
+// the whole cloud is the circumcentre of an obtuse triangle beyond its longest edge).
+int gap_candidates(const core::Vec2& a, const core::Vec2& b, const core::Vec2& c, core::Vec2 out[10], bool& centre_inside) {
+  const core::Vec2 v[3] = {a, b, c};
+  const core::Vec2 ab = b - a, ac = c - a;
+  const double cross = ab.x() * ac.y() - ab.y() * ac.x();
+  int n = 0;
+  centre_inside = false;
+  if (cross != 0.0) {
+    const double ab2 = ab.squaredNorm(), ac2 = ac.squaredNorm();
+    const core::Vec2 o = a + core::Vec2(ac.y() * ab2 - ab.y() * ac2, ab.x() * ac2 - ac.x() * ab2) / (2.0 * cross);
+    out[n++] = o;
+    centre_inside = true;
+    for (int k = 0; k < 3; ++k) {
+      const core::Vec2 &p = v[k], &q = v[(k + 1) % 3];
+      if (((q - p).x() * (o - p).y() - (q - p).y() * (o - p).x()) * cross < 0.0) centre_inside = false;
+    }
+    if (centre_inside) return n;
+  }
+  // On edge pq, the point equidistant from u and w: p + t (q - p) with
+  // t = ((u + w) / 2 - p) . (w - u) / ((q - p) . (w - u)).
+  for (int k = 0; k < 3; ++k) {
+    const core::Vec2 &p = v[k], &q = v[(k + 1) % 3];
+    for (int m = 0; m < 3; ++m) {
+      const core::Vec2 &u = v[m], &w = v[(m + 1) % 3];
+      const double den = (q - p).dot(w - u);
+      if (den == 0.0) continue;
+      const double t = (0.5 * (u + w) - p).dot(w - u) / den;
+      if (t >= 0.0 && t <= 1.0) out[n++] = p + t * (q - p);
+    }
+  }
+  return n;
+}
+
+}  // namespace
+
+double covering_radius(const core::PointCloud& cloud, const std::vector<core::BoundarySegment>& boundary,
+                       const std::vector<std::array<int, 3>>& triangles) {
+  if (triangles.empty()) return std::numeric_limits<double>::quiet_NaN();
+  core::Box2 bounds;
+  for (const core::Vec2& p : cloud.uv) bounds.extend(p);
+  core::PointIndex index(bounds);
+  for (std::size_t i = 0; i < cloud.size(); ++i) index.insert(static_cast<int>(i), cloud.uv[i]);
+  const core::SegmentIndex walls(boundary);
+  double best = 0.0;
+#pragma omp parallel for schedule(dynamic, 1024) reduction(max : best)
+  for (std::size_t k = 0; k < triangles.size(); ++k) {
+    const auto& t = triangles[k];
+    const core::Metric2& m0 = cloud.metric[t[0]];
+    const core::Metric2& m1 = cloud.metric[t[1]];
+    const core::Metric2& m2 = cloud.metric[t[2]];
+    const core::Metric2 mean((m0.a() + m1.a() + m2.a()) / 3.0, (m0.b() + m1.b() + m2.b()) / 3.0, (m0.c() + m1.c() + m2.c()) / 3.0);
+    // In the mean metric's unit space, x -> M^(1/2) x, metric lengths are Euclidean ones.
+    const Eigen::Matrix2d root = mean.sqrt().matrix();
+    const Eigen::Matrix2d back = root.inverse();
+    core::Vec2 unit[3], candidates[10];
+    for (int v = 0; v < 3; ++v) unit[v] = root * cloud.uv[t[v]];
+    bool centre_inside = false;
+    const int n = gap_candidates(unit[0], unit[1], unit[2], candidates, centre_inside);
+    const core::Vec2 centroid = (cloud.uv[t[0]] + cloud.uv[t[1]] + cloud.uv[t[2]]) / 3.0;
+    for (int c = 0; c < n; ++c) {
+      const core::Vec2 x = back * candidates[c];
+      // A circumcentre outside its triangle counts where it lies in the domain (reached from
+      // the triangle without crossing the boundary).
+      // A sliver's circumcentre lies far off; it is kept when the triangle's largest angle
+      // is at most 150 degrees (circumradius at most the longest edge).
+      if (c == 0 && !centre_inside) {
+        const double longest = std::max({(unit[1] - unit[0]).norm(), (unit[2] - unit[1]).norm(), (unit[0] - unit[2]).norm()});
+        if ((candidates[0] - unit[0]).norm() > longest || walls.crosses(centroid, x)) continue;
+      }
+      // The distance from x to its nearest node in the triangle's metric: at most the
+      // distance to the nearest vertex, and the nodes within that are found by the index.
+      double nearest = std::min({(candidates[c] - unit[0]).norm(), (candidates[c] - unit[1]).norm(), (candidates[c] - unit[2]).norm()});
+      if (!(nearest > best)) continue;
+      index.query_ellipse(x, mean, nearest, [&](int, const core::Vec2& q) { nearest = std::min(nearest, mean.length(q - x)); });
+      best = std::max(best, nearest);
+    }
+  }
+  return best;
 }
 
 }  // namespace mfp::io

@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <fstream>
+#include <limits>
 #include <sstream>
 #include <system_error>
 
@@ -419,6 +420,8 @@ std::string error_svg(const core::PointCloud& c, const std::vector<core::Boundar
 }
 
 namespace {
+nlohmann::json number_or_null(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
+
 nlohmann::json quality_json(const generator::QualityStats& s) {
   nlohmann::json j;
   j["r"] = s.r;
@@ -430,7 +433,6 @@ nlohmann::json quality_json(const generator::QualityStats& s) {
   j["nc_histogram"] = s.nc_histogram;
   j["alpha_histogram_bins_0.1"] = s.alpha_histogram;
   // Separation in metric units (docs/generator.md): null when not measured.
-  auto number_or_null = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); };
   j["closest_pair"] = number_or_null(s.closest_pair);
   j["nearest_mean"] = number_or_null(s.nearest_mean);
   j["nearest_p01"] = number_or_null(s.nearest_p01);
@@ -455,7 +457,8 @@ void add_cloud_files(OutputSet& out, const core::PointCloud& cloud, const genera
 }
 
 nlohmann::json generator_summary_json(const generator::GeneratedCloud& r, const std::string& case_name,
-                                      const std::vector<generator::PatchReport>& patch_reports) {
+                                      const std::vector<generator::PatchReport>& patch_reports,
+                                      const std::vector<std::array<int, 3>>* triangles) {
   const generator::GeneratorSummary& s = r.summary;
   const generator::GeneratorPass& last = s.final_pass();
   nlohmann::json j;
@@ -463,6 +466,14 @@ nlohmann::json generator_summary_json(const generator::GeneratedCloud& r, const 
   j["points"] = r.cloud.size();
   j["counts"] = {{"control", last.control}, {"boundary", last.boundary}, {"interior", last.interior}};
   j["quality"] = quality_json(last.quality);
+  {
+    // The covering radius and the mesh ratio (covering radius over the closest pair), in
+    // metric units, on the cloud's triangulation; null on a surface model.
+    const double covering = covering_radius(r.cloud, r.boundary, triangles ? *triangles : triangulate_cloud(r.cloud, r.boundary));
+    const double closest = last.quality.closest_pair;
+    j["quality"]["covering_radius"] = number_or_null(covering);
+    j["quality"]["mesh_ratio"] = number_or_null(closest > 0.0 ? covering / closest : std::numeric_limits<double>::quiet_NaN());
+  }
   j["ideal_count"] = s.ideal_count;
   j["interior_to_ideal_ratio"] = s.ideal_count > 0 ? static_cast<double>(last.interior) / s.ideal_count : 0.0;
   j["seconds"] = s.seconds;

@@ -60,5 +60,46 @@ TEST(Triangulate, CoversTheDomainLeavesHolesEmptyAndKeepsACracksFacesApart) {
   EXPECT_EQ(crossing_the_crack, 0);
 }
 
+// A square lattice of spacing h with metric h^-2: every point is within h / sqrt(2) of a
+// node, 1 / sqrt(2) in metric units; without one interior node the gap is its neighbours'
+// distance, 1; a lattice stretched by the metric measures the same.
+TEST(Triangulate, TheCoveringRadiusIsTheLargestGapInMetricUnits) {
+  auto lattice = [](double hx, double hy, int skip) {
+    core::PointCloud c;
+    std::vector<core::BoundarySegment> boundary;
+    const int n = 10;
+    auto id = [&](int i, int j) { return j * (n + 1) + i; };
+    for (int j = 0; j <= n; ++j)
+      for (int i = 0; i <= n; ++i) {
+        if (id(i, j) == skip) continue;
+        const bool edge = i == 0 || j == 0 || i == n || j == n;
+        c.add(Vec2(i * hx, j * hy), core::Vec3(i * hx, j * hy, 0.0), edge ? core::NodeKind::Boundary : core::NodeKind::Interior,
+              edge ? 0 : -1, Vec2::Zero(), core::Metric2::from_spacing(hx, hy, 0.0));
+      }
+    // The boundary loop (node ids shift by one after the skipped node, which is interior).
+    auto node = [&](int i, int j) { return id(i, j) > skip && skip >= 0 ? id(i, j) - 1 : id(i, j); };
+    std::vector<std::pair<int, int>> ring;
+    for (int i = 0; i < n; ++i) ring.push_back({node(i, 0), node(i + 1, 0)});
+    for (int j = 0; j < n; ++j) ring.push_back({node(n, j), node(n, j + 1)});
+    for (int i = n; i > 0; --i) ring.push_back({node(i, n), node(i - 1, n)});
+    for (int j = n; j > 0; --j) ring.push_back({node(0, j), node(0, j - 1)});
+    for (const auto& [a, b] : ring) boundary.push_back({a, b, c.uv[a], c.uv[b]});
+    return std::pair{c, boundary};
+  };
+  {
+    const auto [c, b] = lattice(0.1, 0.1, -1);
+    EXPECT_NEAR(covering_radius(c, b, triangulate_cloud(c, b)), std::sqrt(0.5), 1e-9);
+  }
+  {
+    const auto [c, b] = lattice(0.1, 0.1, 5 * 11 + 5);
+    EXPECT_NEAR(covering_radius(c, b, triangulate_cloud(c, b)), 1.0, 1e-9);
+  }
+  {
+    const auto [c, b] = lattice(0.1, 0.001, -1);
+    EXPECT_NEAR(covering_radius(c, b, triangulate_cloud(c, b)), std::sqrt(0.5), 1e-9);
+  }
+  EXPECT_TRUE(std::isnan(covering_radius(core::PointCloud{}, {}, {})));
+}
+
 }  // namespace
 }  // namespace mfp::io

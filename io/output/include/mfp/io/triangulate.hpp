@@ -16,4 +16,15 @@ namespace mfp::io {
 // fewer than three nodes.
 std::vector<std::array<int, 3>> triangulate_cloud(const core::PointCloud& cloud, const std::vector<core::BoundarySegment>& boundary);
 
+// The covering radius of the cloud in metric units: the largest distance from a point of the
+// domain to its nearest node. Measured per triangle in the mean of its three nodes' metrics:
+// at the points where the largest gap to the triangle's vertices can be (its circumcentre,
+// kept when it lies in the domain, and, for a circumcentre outside the triangle, the points
+// of its edges on the perpendicular bisectors), the distance to the nearest node of the
+// whole cloud. Every such value is a gap that exists, so the result is at most the true
+// radius, and equal to it for an isotropic metric. NaN without triangles.
+// docs/generator.md, "The numbers mfp reports".
+double covering_radius(const core::PointCloud& cloud, const std::vector<core::BoundarySegment>& boundary,
+                       const std::vector<std::array<int, 3>>& triangles);
+
 }  // namespace mfp::io

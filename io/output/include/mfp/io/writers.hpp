@@ -79,12 +79,15 @@ void add_cloud_files(OutputSet& out, const core::PointCloud& cloud, const genera
                      const std::vector<core::BoundarySegment>& boundary, const std::string& title, const NodeColumns& extra = {},
                      const std::string& vtu_name = "cloud.vtu", const std::vector<std::array<int, 3>>* triangles = nullptr);
 inline void add_cloud_files(OutputSet& out, const generator::GeneratedCloud& g, const std::string& title, const NodeColumns& extra = {},
-                            const std::string& vtu_name = "cloud.vtu") {
-  add_cloud_files(out, g.cloud, g.quality, g.boundary, title, extra, vtu_name);
+                            const std::string& vtu_name = "cloud.vtu", const std::vector<std::array<int, 3>>* triangles = nullptr) {
+  add_cloud_files(out, g.cloud, g.quality, g.boundary, title, extra, vtu_name, triangles);
 }
 // summary.json of a generator run; for a surface model, `patches` adds one entry per patch.
+// `triangles`: the cloud's triangulation for the covering radius when the caller has it
+// (else it is made here).
 nlohmann::json generator_summary_json(const generator::GeneratedCloud& result, const std::string& case_name,
-                                      const std::vector<generator::PatchReport>& patches = {});
+                                      const std::vector<generator::PatchReport>& patches = {},
+                                      const std::vector<std::array<int, 3>>* triangles = nullptr);
 // The solve part of summary.json; errors only when an exact solution is known.
 nlohmann::json solve_summary_json(const solver::SolveSummary& s, const solver::ErrorNorms* errors);
 
