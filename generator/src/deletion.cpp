@@ -29,7 +29,8 @@ std::size_t delete_close_nodes(WorkCloud& cloud, double min_distance) {
         if (!cloud.alive(p)) return;
         const Vec2& pp = cloud.pos(p);
         const Metric2& mp = cloud.metric(p);
-        cloud.for_each_in_ellipse(pp, mp, 1.0, p, [&](int q) {
+        // A pair distance below min_distance needs l(M_p) < 2 min_distance.
+        cloud.for_each_in_ellipse(pp, mp, 2.0 * min_distance, p, [&](int q) {
           if (cloud.interior(q) && pair_distance(pp, mp, cloud.pos(q), cloud.metric(q)) < min_distance && cloud.visible(p, q))
             mine.push_back(q);
         });

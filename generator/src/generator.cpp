@@ -5,6 +5,7 @@
 #include "mfp/generator/boundary.hpp"
 #include "phases.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <memory>
@@ -29,6 +30,8 @@ std::string GeneratorOptions::validate() const {
     out << "deletion_distance = " << deletion_distance << " must be in (0, 1)";
   else if (!(insertion_distance >= deletion_distance && insertion_distance < 1.0))
     out << "insertion_distance = " << insertion_distance << " must be in [deletion_distance, 1)";
+  else if (!(separation == 0.0 || (separation >= insertion_distance && separation < 1.0)))
+    out << "separation = " << separation << " must be 0 or in [insertion_distance, 1)";
   return out.str();
 }
 
@@ -129,11 +132,36 @@ PassResult fill_domain(BoundaryNodes boundary, const core::Box2& domain_bounds, 
   clock.restart();
   pass.inserted =
       insert_nodes(work, options.insertion_distance, options.insertion_stop_fraction, options.max_insertion_passes, pass.insertion_passes);
-  work.compact_in_space_order();
-  pass.times.add("insertion", clock.seconds());
+  const bool separate = options.separation > 0.0;
+  if (separate) {
+    // Separation: the pairs insertion left closer than `separation` lose a node, and the
+    // gaps (those, and the ones the four candidates could not reach) are filled.
+    pass.times.add("insertion", clock.seconds());
+    clock.restart();
+    pass.separated = delete_close_nodes(work, options.separation);
+    pass.gap_filled = fill_gaps(work, options.separation, options.max_insertion_passes);
+    work.compact_in_space_order();
+    pass.times.add("separation", clock.seconds());
+  } else {
+    work.compact_in_space_order();
+    pass.times.add("insertion", clock.seconds());
+  }
   clock.restart();
-  pass.smoothing_moves = smooth_points(work, options.smoothing_r, options.smoothing_sweeps, options.deletion_distance);
+  const double smoothing_limit = separate ? options.separation : options.deletion_distance;
+  std::vector<int> moved;
+  pass.smoothing_moves = smooth_points(work, options.smoothing_r, options.smoothing_sweeps, smoothing_limit, ~std::uint64_t{0}, &moved);
   pass.times.add("smoothing", clock.seconds());
+  if (separate && options.smoothing_sweeps > 0) {
+    // The gaps that smoothing opened (next to the nodes it moved), filled; then two sweeps of
+    // smoothing that test only the nodes whose neighbourhood changed since.
+    clock.restart();
+    const std::uint64_t before = work.index_version();
+    const std::size_t filled = fill_gaps(work, options.separation, options.max_insertion_passes, &moved);
+    pass.gap_filled += filled;
+    if (filled > 0)
+      pass.smoothing_moves += smooth_points(work, options.smoothing_r, std::min(2, options.smoothing_sweeps), smoothing_limit, before);
+    pass.times.add("gap_filling", clock.seconds());
+  }
 
   clock.restart();
   out.cloud = work.extract(boundary.cloud);

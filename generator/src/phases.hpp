@@ -69,8 +69,19 @@ std::size_t delete_close_nodes(WorkCloud& cloud, double min_distance);
 // the number of passes run.
 std::size_t insert_nodes(WorkCloud& cloud, double min_distance, double stop_fraction, int max_passes, std::size_t& passes);
 
+// Gap filling (insertion.cpp): nodes at the centres of the empty circles through a node and
+// two angularly consecutive neighbours, where farther than min_distance from every node.
+// Returns the number of nodes inserted.
+// `visit`, when given, lists the nodes of the first pass (else every interior node).
+std::size_t fill_gaps(WorkCloud& cloud, double min_distance, int max_passes, const std::vector<int>* visit = nullptr);
+
 // Point smoothing (smoothing.cpp). Returns the number of accepted moves.
-std::size_t smooth_points(WorkCloud& cloud, double r, int sweeps, double min_distance);
+// With `changed_after` (an index version), the nodes that existed then are tested only once
+// their r-neighbourhood has changed since (the first sweep tests the nodes near the ones
+// added or moved after that version).
+// `moved`, when given, receives the ids of the nodes that moved (each once, in id order).
+std::size_t smooth_points(WorkCloud& cloud, double r, int sweeps, double min_distance, std::uint64_t changed_after = ~std::uint64_t{0},
+                          std::vector<int>* moved = nullptr);
 
 // alpha(r, p) and NC_r(p) of a (possibly hypothetical) node at p with metric m, among the
 // alive nodes of the work cloud that it sees (connectivity.cpp).

@@ -17,7 +17,8 @@
 
 namespace mfp::generator::detail {
 
-std::size_t smooth_points(WorkCloud& cloud, double r, int sweeps, double min_distance) {
+std::size_t smooth_points(WorkCloud& cloud, double r, int sweeps, double min_distance, std::uint64_t changed_after,
+                          std::vector<int>* moved) {
   std::size_t moves = 0;
   std::vector<int> neighbours;
   std::vector<double> lengths;
@@ -28,6 +29,13 @@ std::size_t smooth_points(WorkCloud& cloud, double r, int sweeps, double min_dis
   constexpr std::uint64_t kNever = ~std::uint64_t{0};
   std::vector<std::uint64_t> tested(static_cast<std::size_t>(std::max(0, n - first)), kNever);
   std::vector<core::Box2> read(tested.size());
+  std::vector<char> has_moved(moved != nullptr ? tested.size() : 0, 0);
+  if (changed_after != kNever)
+    for (int p = first; p < n; ++p) {
+      const auto k = static_cast<std::size_t>(p - first);
+      tested[k] = changed_after;
+      read[k] = core::PointIndex::ellipse_box(cloud.pos(p), cloud.metric(p), r);
+    }
   for (int sweep = 0; sweep < sweeps; ++sweep) {
     std::size_t sweep_moves = 0;
     for (int p = first; p < n; ++p) {
@@ -65,10 +73,16 @@ std::size_t smooth_points(WorkCloud& cloud, double r, int sweeps, double min_dis
       if (after > before) {
         cloud.move(p, target, mt);
         ++sweep_moves;
+        if (moved != nullptr) has_moved[k] = 1;
       }
     }
     moves += sweep_moves;
     if (sweep_moves == 0) break;
+  }
+  if (moved != nullptr) {
+    moved->clear();
+    for (std::size_t k = 0; k < has_moved.size(); ++k)
+      if (has_moved[k]) moved->push_back(first + static_cast<int>(k));
   }
   return moves;
 }

@@ -224,7 +224,7 @@ class CaseReader {
   void read_generator(const YAML::Node& g) {
     yaml_.expect_map(g, "generator",
                      {"refinements", "smoothing_sweeps", "max_points", "measure_r", "smoothing_r", "insertion_stop_fraction",
-                      "max_insertion_passes", "offset_stop_after"});
+                      "max_insertion_passes", "offset_stop_after", "separation"});
     note(g, "generator");
     generator::GeneratorOptions& o = case_.generator;
     auto integer = [&](const char* k, long long lo, long long hi, auto& field) {
@@ -259,6 +259,16 @@ class CaseReader {
     real("measure_r", 0.0, 10.0, true, o.measure_r);
     real("smoothing_r", 0.0, 10.0, true, o.smoothing_r);
     real("insertion_stop_fraction", 0.0, 0.5, false, o.insertion_stop_fraction);
+    if (g["separation"]) {
+      note(g["separation"], "generator.separation");
+      const double v = yaml_.number(g["separation"], "generator.separation");
+      if (!(v == 0.0 || (v >= o.insertion_distance && v < 1.0))) {
+        std::ostringstream msg;
+        msg << "separation = " << v << " must be 0 or in [" << o.insertion_distance << ", 1)";
+        yaml_.fail(g["separation"], "generator.separation", msg.str());
+      }
+      o.separation = v;
+    }
   }
 
   std::shared_ptr<Expression> shared_expression(const YAML::Node& n, const std::string& key) {

@@ -486,6 +486,8 @@ nlohmann::json generator_summary_json(const generator::GeneratedCloud& r, const 
     pj["offset_created"] = p.offset_created;
     pj["deleted"] = p.deleted;
     pj["inserted"] = p.inserted;
+    pj["separated"] = p.separated;
+    pj["gap_filled"] = p.gap_filled;
     pj["insertion_passes"] = p.insertion_passes;
     pj["smoothing_moves"] = p.smoothing_moves;
     pj["quality"] = quality_json(p.quality);

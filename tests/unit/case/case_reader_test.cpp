@@ -80,6 +80,7 @@ TEST(CaseReader, ErrorsNameFileLineAndKey) {
   expect_error(sq + "metric:\n  h: 0.1\nsolve: {}\n", 11, "solve", "unknown key 'solve'");
   expect_error(sq + "metric:\n  h: 0.1\ngenerator:\n  refinements: many\n", 12, "generator.refinements", "expected a finite number");
   expect_error(sq + "metric:\n  h: 0.1\ngenerator:\n  refinements: 0\n", 12, "generator.refinements", "out of range");
+  expect_error(sq + "metric:\n  h: 0.1\ngenerator:\n  separation: 0.5\n", 12, "generator.separation", "must be 0 or in [0.75, 1)");
   expect_error("metric:\n  h: 0.1\n", 1, "geometry", "required key 'geometry' is missing");
   expect_error(sq + "metric:\n  h: -0.1\n", 10, "metric.h", "must be > 0");
   expect_error(sq + "metric:\n  h: 0.1\n  tensor: {m11: 1, m22: 1}\n", 10, "metric", "exactly one");

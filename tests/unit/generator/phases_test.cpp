@@ -143,5 +143,68 @@ TEST(Phases, InsertionFillsAnEmptyDomainFromOneSeed) {
   EXPECT_LT(static_cast<double>(w.alive_interior()), 1.4 * ideal);
 }
 
+// Separation: after the paper's insertion at 0.75, deletion at 0.85 and gap filling leave
+// no visible pair closer than 0.85, smoothing with that limit keeps it, and a node taken
+// out of the middle of the cloud is put back by gap filling where it stood.
+TEST(Phases, SeparationDeletesClosePairsAndGapFillingRefillsTheHoles) {
+  const Fixture f = make_fixture();
+  WorkCloud w(f.boundary, *f.field, f.domain.bounds().inflated(0.01), 1'000'000);
+  detail::offset_boundary(w, f.boundary.loops, 3, 0.75);
+  detail::delete_close_nodes(w, 0.5);
+  std::size_t passes = 0;
+  detail::insert_nodes(w, 0.75, 0.0, 1000, passes);
+  core::PointCloud c = as_cloud(w, f);
+  ASSERT_GT(test::count_close_pairs(c, f.boundary.segments, 0.85), 0u);  // what separation is for
+  const std::size_t deleted = detail::delete_close_nodes(w, 0.85);
+  EXPECT_GT(deleted, 0u);
+  const std::size_t filled = detail::fill_gaps(w, 0.85, 1000);
+  EXPECT_GT(filled, 0u);
+  c = as_cloud(w, f);
+  EXPECT_EQ(test::count_close_pairs(c, f.boundary.segments, 0.85), 0u);
+  EXPECT_EQ(test::count_outside(c, f.domain), 0u);
+  detail::smooth_points(w, 1.25, 4, 0.85);
+  c = as_cloud(w, f);
+  EXPECT_EQ(test::count_close_pairs(c, f.boundary.segments, 0.85), 0u);
+  EXPECT_EQ(test::count_outside(c, f.domain), 0u);
+
+  // The gaps smoothing opened are filled (as generate() does); then a hole: the interior
+  // node nearest to (0.85, 0.2), taken out, comes back within a third of a spacing of
+  // where it stood, and nothing else is added.
+  detail::fill_gaps(w, 0.85, 1000);
+  ASSERT_EQ(detail::fill_gaps(w, 0.85, 1000), 0u);
+  int victim = -1;
+  double best = 1e9;
+  for (int id = static_cast<int>(w.boundary_count()); id < static_cast<int>(w.size()); ++id)
+    if (w.alive(id) && (w.pos(id) - Vec2(0.85, 0.2)).norm() < best) {
+      best = (w.pos(id) - Vec2(0.85, 0.2)).norm();
+      victim = id;
+    }
+  ASSERT_GE(victim, 0);
+  const Vec2 where = w.pos(victim);
+  const core::Metric2 m = w.metric(victim);
+  w.remove(victim);
+  EXPECT_EQ(detail::fill_gaps(w, 0.85, 1000), 1u);
+  double back = 1e9;
+  for (int id = static_cast<int>(w.boundary_count()); id < static_cast<int>(w.size()); ++id)
+    if (w.alive(id)) back = std::min(back, m.distance(where, w.pos(id)));
+  EXPECT_LT(back, 0.34);
+}
+
+// The whole generator: separation 0.85 keeps every pair with an interior node at >= 0.85
+// (closest_pair); separation 0, the paper's steps and the default, leaves pairs closer.
+TEST(Phases, TheSeparationHoldsInTheFinishedCloud) {
+  const Fixture f = make_fixture();
+  GeneratorOptions o;
+  o.separation = 0.85;
+  const GeneratedCloud with = generate(f.domain, *f.field, o);
+  EXPECT_GE(with.summary.final_pass().quality.closest_pair, 0.85);
+  EXPECT_GT(with.summary.final_pass().gap_filled, 0u);
+  const GeneratedCloud without = generate(f.domain, *f.field, GeneratorOptions{});
+  EXPECT_LT(without.summary.final_pass().quality.closest_pair, 0.85);
+  EXPECT_EQ(without.summary.final_pass().gap_filled, 0u);
+  o.separation = 0.7;
+  EXPECT_NE(o.validate().find("separation"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace mfp::generator

@@ -44,6 +44,12 @@ struct GeneratorOptions {
   // Node insertion accepts a candidate only farther than this from every node (paper: 0.5;
   // see insertion.cpp for why the default is larger).
   double insertion_distance = 0.75;  // in [deletion_distance, 1)
+  // The smallest pair distance of the finished cloud's interior nodes (mfp's addition to the
+  // paper, docs/generator.md "Separation"): after insertion the nodes closer than this are
+  // deleted and the gaps filled at the centres of empty circles, smoothing keeps it, and the
+  // gaps smoothing opens are filled again. 0 (the default) runs the paper's pipeline alone;
+  // 0.85 is the value measured in the docs.
+  double separation = 0.0;  // 0 or in [insertion_distance, 1)
 
   // Empty when valid; otherwise names the field, its value and the violated constraint.
   std::string validate() const;
@@ -53,6 +59,9 @@ struct GeneratorPass {
   std::size_t control = 0, boundary = 0, interior = 0;
   std::size_t offset_created = 0, deleted = 0, inserted = 0, insertion_passes = 0;
   std::size_t smoothing_moves = 0;
+  // Separation: interior nodes deleted for being closer than `separation`, and nodes placed
+  // at the centres of gaps (before smoothing and after it).
+  std::size_t separated = 0, gap_filled = 0;
   QualityStats quality;  // measured with measure_r in this pass's metric field
   core::PhaseTimes times;
 };
