@@ -5,7 +5,8 @@
 // Cases: isotropic uniform, anisotropic (stretching 10, rotated 30 degrees), and graded
 // isotropic h = c (0.5 + x) (the spacing of the Medusa comparison, with c scaled to the
 // requested size; c = 0.00109 gives about 1e6 points), and a thin layer along the unit
-// circle against its isotropic twin (the cost of offsetting per point at stretch 100).
+// circle against its isotropic twin (the cost of offsetting per point at stretch 100); the
+// graded case with generator.separation 0.85.
 #include "mfp/generator/generator.hpp"
 #include "mfp/generator/surface_model.hpp"
 
@@ -65,6 +66,7 @@ void measure(benchmark::State& state, Make make) {
   state.counters["points_per_s"] = benchmark::Counter(n * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
   state.counters["alpha_1.1"] = summary.final_pass().quality.alpha_r;
   state.counters["nc_2_6"] = summary.final_pass().quality.fraction_nc_2_6;
+  state.counters["closest_pair"] = summary.final_pass().quality.closest_pair;
   for (const auto& [phase, seconds] : summary.final_pass().times.phases) {
     state.counters["s_" + phase] = seconds;
     if (phase == "offsetting") state.counters["us_offsetting_per_point"] = 1e6 * seconds / n;
@@ -77,9 +79,11 @@ gen::GeneratorOptions bench_options() {
   return options;
 }
 
-void run(benchmark::State& state, const mfp::core::MetricField& field) {
+void run(benchmark::State& state, const mfp::core::MetricField& field, double separation = 0.0) {
   const gen::Domain domain = mfp::bench::unit_square();
-  measure(state, [&] { return gen::generate(domain, field, bench_options()); });
+  gen::GeneratorOptions options = bench_options();
+  options.separation = separation;
+  measure(state, [&] { return gen::generate(domain, field, options); });
 }
 
 void Isotropic(benchmark::State& state) {
@@ -97,6 +101,12 @@ void GradedIsotropic(benchmark::State& state) {
   // N = int 1 / (c (0.5 + x))^2 = (1/c^2) (1/0.5 - 1/1.5) = 4 / (3 c^2).
   const double c = std::sqrt(4.0 / (3.0 * static_cast<double>(state.range(0))));
   run(state, Graded(c));
+}
+
+// The same with generator.separation 0.85 (docs/generator.md, step 5b).
+void GradedSeparated(benchmark::State& state) {
+  const double c = std::sqrt(4.0 / (3.0 * static_cast<double>(state.range(0))));
+  run(state, Graded(c), 0.85);
 }
 
 // The thin layer and its isotropic twin at about the same number of points: N = int 2 pi r
@@ -141,6 +151,7 @@ void Hemisphere(benchmark::State& state) {
 BENCHMARK(Isotropic)->Arg(10'000)->Arg(100'000)->Arg(1'000'000)->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK(Anisotropic)->Arg(10'000)->Arg(100'000)->Arg(1'000'000)->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK(GradedIsotropic)->Arg(10'000)->Arg(100'000)->Arg(1'000'000)->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK(GradedSeparated)->Arg(100'000)->Arg(1'000'000)->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK(ThinLayer)->Arg(100'000)->Arg(1'000'000)->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK(ThinLayerIsotropicTwin)->Arg(100'000)->Arg(1'000'000)->Unit(benchmark::kMillisecond)->Iterations(1);
 
