@@ -76,9 +76,10 @@ geometry:
 metric:
   spacing: {h1: "0.006 + 0.02 * abs(x - 0.3)", h2: "0.002 + 0.006 * abs(x - 0.3)", angle: "0.4 + y"}
 )yaml";
-  for (const char* variant : {"expression", "refined"}) {
+  for (const char* variant : {"expression", "refined", "separated"}) {
     std::string text = kCase;
     if (std::string(variant) == "refined") text += "generator:\n  refinements: 2\n";
+    if (std::string(variant) == "separated") text += "generator:\n  separation: 0.85\n";
     const std::string path = test::write_file(dir / (std::string(variant) + ".yaml"), text);
     for (const char* threads : {"1", "2"}) {
       const auto r = run_mfp(std::string("-j ") + threads + " generate " + path + " -o " + (dir / variant / threads).string(), dir);
