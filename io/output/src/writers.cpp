@@ -308,10 +308,15 @@ void colour_bar(std::ostringstream& out, double x, double y, const std::vector<s
 // nodes painted far to near; the boundary segments as lines; each node a dot of `colour(i)`
 // whose radius follows the node's own spacing (a flat cloud: 0.28 det(M)^(-1/4), so that a
 // graded cloud's fine region stays readable; a surface cloud: the mean spacing), and a
-// colour bar below the title.
-template <class Colour, class Bar>
-std::string draw_cloud(const core::PointCloud& c, const std::vector<core::BoundarySegment>& boundary, const std::string& title,
-                       Colour&& colour, Bar&& bar) {
+// colour bar below the title. A cloud of more than kDrawAll nodes is thinned to one node per
+// square cell of the picture, the cells sized so that there are about kDrawAll of them (a
+// 900 x 900 picture: 2 x 2 pixels): in each cell the node of the largest `priority(i)` (ties:
+// the first), on a surface the one nearest the eye, drawn large enough to cover its cell; the
+// title says how many were drawn.
+constexpr std::size_t kDrawAll = 200'000;
+template <class Colour, class Priority, class Bar>
+std::string draw_cloud(const core::PointCloud& c, const std::vector<core::BoundarySegment>& boundary, std::string title, Colour&& colour,
+                       Priority&& priority, Bar&& bar) {
   bool flat = true;
   for (const auto& p : c.xyz) flat = flat && p.z() == 0.0;
   const double az = 35.0 * 3.14159265358979323846 / 180.0, el = 25.0 * 3.14159265358979323846 / 180.0;
@@ -334,12 +339,40 @@ std::string draw_cloud(const core::PointCloud& c, const std::vector<core::Bounda
   const double height = std::max(100.0, box.size().y() * scale + margin + top);
   auto X = [&](double x) { return margin + (x - box.lo.x()) * scale; };
   auto Y = [&](double y) { return height - margin - (y - box.lo.y()) * scale; };
+  double least_radius = 0.0;
+  if (c.size() > kDrawAll) {
+    // The winner of each cell, then the winners in the painting order.
+    const double cell = std::max(1.0, std::sqrt(width * height / static_cast<double>(kDrawAll)));
+    const auto columns = static_cast<std::size_t>(std::ceil(width / cell));
+    std::vector<std::pair<std::size_t, std::size_t>> cell_node;  // (cell, node)
+    cell_node.reserve(c.size());
+    for (std::size_t i : order) {
+      const double px = std::clamp(X(view[i].x()), 0.0, width - 1.0) / cell, py = std::clamp(Y(view[i].y()), 0.0, height - 1.0) / cell;
+      cell_node.emplace_back(static_cast<std::size_t>(py) * columns + static_cast<std::size_t>(px), i);
+    }
+    least_radius = std::sqrt(0.5) * cell;  // the dot covers its cell
+    auto better = [&](std::size_t a, std::size_t b) {
+      const double pa = flat ? priority(a) : c.xyz[a].dot(toward), pb = flat ? priority(b) : c.xyz[b].dot(toward);
+      return pa > pb || (pa == pb && a < b);
+    };
+    std::sort(cell_node.begin(), cell_node.end(),
+              [&](const auto& u, const auto& v) { return u.first < v.first || (u.first == v.first && better(u.second, v.second)); });
+    std::vector<char> drawn(c.size(), 0);
+    for (std::size_t k = 0; k < cell_node.size(); ++k)
+      if (k == 0 || cell_node[k].first != cell_node[k - 1].first) drawn[cell_node[k].second] = 1;
+    std::vector<std::size_t> kept;
+    for (std::size_t i : order)
+      if (drawn[i]) kept.push_back(i);
+    title += " (" + std::to_string(kept.size()) + " of " + std::to_string(c.size()) + " nodes drawn, one per " +
+             std::to_string(static_cast<int>(std::lround(cell))) + " x " + std::to_string(static_cast<int>(std::lround(cell))) + " pixels)";
+    order.swap(kept);
+  }
   const double area = box.size().x() * box.size().y() * scale * scale;
   const double mean_radius = std::clamp(0.28 * std::sqrt(area / static_cast<double>(std::max<std::size_t>(1, c.size()))), 0.25, 4.0);
   auto radius = [&](std::size_t i) {
-    if (!flat || i >= c.metric.size()) return mean_radius;
+    if (!flat || i >= c.metric.size()) return std::max(least_radius, mean_radius);
     const double h = std::pow(c.metric[i].det(), -0.25) * scale;
-    return std::isfinite(h) ? std::clamp(0.28 * h, 0.15, 4.0) : mean_radius;
+    return std::max(least_radius, std::isfinite(h) ? std::clamp(0.28 * h, 0.15, 4.0) : mean_radius);
   };
   std::ostringstream out;
   out.precision(6);
@@ -393,6 +426,8 @@ std::string cloud_svg(const core::PointCloud& c, const generator::NodeQuality& q
   return draw_cloud(
       c, boundary, title,
       [&](std::size_t i) { return c.kind[i] == core::NodeKind::Interior ? alpha_colour(q.alpha[i]) : std::string("#1f3b99"); },
+      // A pixel shows its worst node; boundary nodes before all.
+      [&](std::size_t i) { return c.kind[i] == core::NodeKind::Interior && i < q.alpha.size() ? 1.0 - q.alpha[i] : 2.0; },
       [](std::ostringstream& out, double x, double y) {
         colour_bar(out, x, y, {alpha_colour(0.4), alpha_colour(0.7), alpha_colour(1.0)}, "0.4", "1",
                    "alpha_1.1 of interior nodes (boundary nodes dark blue)");
@@ -416,6 +451,8 @@ std::string error_svg(const core::PointCloud& c, const std::vector<core::Boundar
   for (int k = 0; k <= 4; ++k) stops.push_back(error_colour(k / 4.0));
   return draw_cloud(
       c, boundary, title, [&](std::size_t i) { return i < values.size() ? error_colour(t_of(values[i])) : std::string("#999999"); },
+      // A pixel shows its largest value.
+      [&](std::size_t i) { return i < values.size() && std::isfinite(values[i]) ? std::abs(values[i]) : -1.0; },
       [&](std::ostringstream& out, double x, double y) { colour_bar(out, x, y, stops, decade(lo), decade(hi), label + " (log scale)"); });
 }
 

@@ -218,6 +218,42 @@ TEST(Writers, CloudSvgDotsFollowTheSpacingAndBothDrawingsHaveAColourBar) {
   EXPECT_NE(e.substr(a, 14), e.substr(b, 14));
 }
 
+// A cloud of more than 200000 nodes is thinned for the picture: one node per cell of about
+// 2 x 2 pixels, the largest value of each cell shown (a single large error survives), the
+// title says so; a smaller cloud is drawn whole.
+TEST(Writers, ALargeCloudIsDrawnOneNodePerCellKeepingEachCellsLargestValue) {
+  const int n = 500;  // 250000 nodes
+  core::PointCloud c;
+  c.curve_names = {"outer"};
+  std::vector<double> err;
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      const double x = i / (n - 1.0), y = j / (n - 1.0);
+      c.add({x, y}, {x, y, 0}, core::NodeKind::Interior, -1, {0, 0}, core::Metric2::isotropic(1.0 / n));
+      err.push_back(1e-6 * (1.0 + x));
+    }
+  err[static_cast<std::size_t>(250 * n + 251)] = 1.0;  // one node far above the rest
+  const std::vector<core::BoundarySegment> boundary;
+  const std::string e = error_svg(c, boundary, "big", err, "|uh - u|");
+  const std::size_t drawn = dot_radii(e).size();
+  EXPECT_LT(drawn, 210000u);
+  EXPECT_GT(drawn, 150000u);
+  EXPECT_NE(e.find("of 250000 nodes drawn, one per 2 x 2 pixels"), std::string::npos);
+  // The largest value's colour (the top of the map, yellow) is drawn.
+  EXPECT_NE(e.find("fill=\"#fde725\""), std::string::npos);
+  generator::NodeQuality q;
+  q.alpha.assign(c.size(), 1.0);
+  q.alpha[static_cast<std::size_t>(100 * n + 100)] = 0.3;  // the worst node shows
+  const std::string svg = cloud_svg(c, q, boundary, "big");
+  EXPECT_NE(svg.find("fill=\"#d73027\""), std::string::npos);  // alpha 0.4 and below: red
+  core::PointCloud small;
+  for (int k = 0; k < 1000; ++k)
+    small.add({k * 1e-3, 0.5}, {k * 1e-3, 0.5, 0}, core::NodeKind::Interior, -1, {0, 0}, core::Metric2::isotropic(1e-3));
+  generator::NodeQuality qs;
+  qs.alpha.assign(small.size(), 1.0);
+  EXPECT_EQ(dot_radii(cloud_svg(small, qs, boundary, "small")).size(), 1000u);
+}
+
 TEST(Report, PlotsErrRmsAndReferenceSlopesAndTablesScroll) {
   ReportRun run;
   run.label = "adaptive";
