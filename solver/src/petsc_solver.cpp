@@ -11,6 +11,9 @@
 #include <petscksp.h>
 
 #include <cstdlib>
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
 #include <string>
 
 namespace mfp::solver {
@@ -211,6 +214,12 @@ class PetscSolver final : public LinearSolver {
     reading_options_ = true;
     PetscCall(KSPSetFromOptions(ksp_));
     reading_options_ = false;
+#if defined(__GLIBC__)
+    // The assembly's and the row copy's freed memory back to the system before hypre sets up
+    // its hierarchy, the peak of the solve (glibc keeps freed small blocks otherwise): 1.05 ->
+    // 0.99 GB at 1e6 nodes (docs/solver.md, "Memory at 1e6 nodes").
+    malloc_trim(0);
+#endif
     PetscCall(KSPSetUp(ksp_));
     KSPType ksp_type = nullptr;
     PCType pc_type = nullptr;
