@@ -54,6 +54,10 @@ int run_adaptive_table(const std::vector<std::string>& files, const std::string&
   // log(adaptive err_max / the other's err_max at the adaptive run's final points), per case
   // with an exact solution: the summary lines after the table.
   std::vector<double> vs_uniform, vs_peer;
+  // Issue 13's targets over the adaptive runs with an exact solution: the rate over the last
+  // four levels >= 0.9, the effectivity within [0.5, 2] on them, no level's err_max above
+  // 1.5x the previous one's.
+  int exact_runs = 0, rate_met = 0, effectivity_met = 0, jumps_met = 0;
   // The curve's error at n points, printed into `column` ("~" when extrapolated, "-" when
   // unknown); returned for the summary.
   auto equal_points = [](const std::vector<std::pair<double, double>>& curve, double n, std::string& column) {
@@ -118,11 +122,20 @@ int run_adaptive_table(const std::vector<std::string>& files, const std::string&
           const double v = equal_points(other, n, column);
           if (last.exact && last.err_max > 0.0 && std::isfinite(v) && v > 0.0) logs.push_back(std::log(last.err_max / v));
         };
+        const double rate = -io::loglog_slope(points_error(run.levels), 4);
+        if (m == 0 && last.exact) {
+          ++exact_runs;
+          rate_met += rate >= 0.9;
+          effectivity_met += lo >= 0.5 && hi <= 2.0;
+          bool jumps = true;
+          for (std::size_t k = 1; k < run.levels.size(); ++k) jumps = jumps && run.levels[k].err_max <= 1.5 * run.levels[k - 1].err_max;
+          jumps_met += jumps;
+        }
         if (m == 0 && !runs[1].levels.empty()) compare(points_error(runs[1].levels), uniform_at, vs_uniform);
         if (m == 0 && !peer.empty()) compare(peer, peer_at, vs_peer);
         std::printf("%-22s %-9s %6zu %12zu %14.3e %6.2f %11s %13s %8.1f %14s %14s%s\n", c.name.c_str(), label.c_str(), run.levels.size(),
-                    last.points, last.exact ? last.err_max : last.est_max, -io::loglog_slope(points_error(run.levels), 4), mean_s, range,
-                    run.seconds, uniform_at.c_str(), peer_at.c_str(), run.failed ? "  FAILED" : "");
+                    last.points, last.exact ? last.err_max : last.est_max, rate, mean_s, range, run.seconds, uniform_at.c_str(),
+                    peer_at.c_str(), run.failed ? "  FAILED" : "");
         std::fflush(stdout);
         if (run.failed) {
           std::fprintf(stderr, "mfp: %s: %s\n", f.c_str(), run.stop_reason.c_str());
@@ -152,6 +165,11 @@ int run_adaptive_table(const std::vector<std::string>& files, const std::string&
   };
   summary("uniform", vs_uniform);
   summary("the peer", vs_peer);
+  if (exact_runs > 0)
+    std::printf(
+        "targets (adaptive runs with an exact solution): rate >= 0.9 on %d of %d cases, effectivity within [0.5, 2] on %d, no level "
+        "above 1.5x the previous on %d\n",
+        rate_met, exact_runs, effectivity_met, jumps_met);
   std::printf(
       "(error ~ points^-rate over the last 4 levels; effectivity = est_max / err_max over the last 4 levels; at N: the run's "
       "err_max at the adaptive run's final points, ~ extrapolated; against: the adaptive err_max over the other's at N, cases with "

@@ -939,6 +939,25 @@ TEST(CliBench, AdaptiveCasesGetTheAdaptiveAgainstUniformTable) {
   EXPECT_TRUE(std::filesystem::exists(dir / "out" / "lshape" / "uniform" / "convergence.csv"));
   EXPECT_NE(r.out.find("against uniform: adaptive err_max lower on "), std::string::npos) << r.out;
   EXPECT_EQ(r.out.find("against the peer"), std::string::npos) << r.out;
+  // The targets line, recomputed from the adaptive run's convergence.csv.
+  {
+    const auto rows = csv_rows(dir / "out" / "lshape" / "convergence.csv");
+    ASSERT_EQ(rows.size(), 3u);
+    double sx = 0, sy = 0, sxx = 0, sxy = 0;
+    bool effective = true, jumps = true;
+    for (std::size_t k = 0; k < rows.size(); ++k) {
+      const double x = std::log(std::stod(rows[k][1])), y = std::log(std::stod(rows[k][2])), eff = std::stod(rows[k][5]);
+      sx += x, sy += y, sxx += x * x, sxy += x * y;
+      effective = effective && eff >= 0.5 && eff <= 2.0;
+      if (k > 0) jumps = jumps && std::stod(rows[k][2]) <= 1.5 * std::stod(rows[k - 1][2]);
+    }
+    const double n = static_cast<double>(rows.size());
+    const double rate = -(n * sxy - sx * sy) / (n * sxx - sx * sx);
+    const std::string expected = "targets (adaptive runs with an exact solution): rate >= 0.9 on " + std::to_string(rate >= 0.9 ? 1 : 0) +
+                                 " of 1 cases, effectivity within [0.5, 2] on " + std::to_string(effective ? 1 : 0) +
+                                 ", no level above 1.5x the previous on " + std::to_string(jumps ? 1 : 0);
+    EXPECT_NE(r.out.find(expected), std::string::npos) << expected << "\n" << r.out;
+  }
 
   // With a peer's tables: the summary counts the cases where mfp is lower and within 2x.
   const std::string header =
