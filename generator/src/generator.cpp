@@ -140,12 +140,9 @@ PassResult fill_domain(BoundaryNodes boundary, const core::Box2& domain_bounds, 
     clock.restart();
     pass.separated = delete_close_nodes(work, options.separation);
     pass.gap_filled = fill_gaps(work, options.separation, options.max_insertion_passes);
-    work.compact_in_space_order();
-    pass.times.add("separation", clock.seconds());
-  } else {
-    work.compact_in_space_order();
-    pass.times.add("insertion", clock.seconds());
   }
+  work.compact_in_space_order();
+  pass.times.add(separate ? "separation" : "insertion", clock.seconds());
   clock.restart();
   const double smoothing_limit = separate ? options.separation : options.deletion_distance;
   std::vector<int> moved;

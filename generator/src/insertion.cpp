@@ -151,8 +151,7 @@ std::size_t fill_gaps(WorkCloud& cloud, double min_distance, int max_passes, con
             // The circumcentre of p (the origin), a and b.
             const double cross = a.x() * b.y() - a.y() * b.x();
             if (!(cross > 0.0)) continue;
-            const Vec2 o =
-                Vec2(b.y() * a.squaredNorm() - a.y() * b.squaredNorm(), a.x() * b.squaredNorm() - b.x() * a.squaredNorm()) / (2.0 * cross);
+            const Vec2 o = core::circumcentre_offset(a, b);
             if (!(o.norm() > min_distance) || o.norm() > 2.0) continue;
             // Most such centres lie near another neighbour (a and b are consecutive but
             // not a Delaunay pair): refused here in p's frame before the field is asked.

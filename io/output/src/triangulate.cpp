@@ -106,8 +106,7 @@ int gap_candidates(const core::Vec2& a, const core::Vec2& b, const core::Vec2& c
   int n = 0;
   centre_inside = false;
   if (cross != 0.0) {
-    const double ab2 = ab.squaredNorm(), ac2 = ac.squaredNorm();
-    const core::Vec2 o = a + core::Vec2(ac.y() * ab2 - ab.y() * ac2, ab.x() * ac2 - ac.x() * ab2) / (2.0 * cross);
+    const core::Vec2 o = a + core::circumcentre_offset(ab, ac);
     out[n++] = o;
     centre_inside = true;
     for (int k = 0; k < 3; ++k) {

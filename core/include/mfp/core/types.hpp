@@ -47,4 +47,11 @@ struct Box2 {
   }
 };
 
+// The circumcentre of the triangle (0, u, v), i.e. of a triangle relative to its first
+// vertex; not finite when u and v are collinear.
+inline Vec2 circumcentre_offset(const Vec2& u, const Vec2& v) {
+  const double cross = u.x() * v.y() - u.y() * v.x();
+  return Vec2(v.y() * u.squaredNorm() - u.y() * v.squaredNorm(), u.x() * v.squaredNorm() - v.x() * u.squaredNorm()) / (2.0 * cross);
+}
+
 }  // namespace mfp::core
