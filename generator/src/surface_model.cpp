@@ -270,6 +270,11 @@ double model_size(const SurfaceModel& model) {
 }
 
 namespace {
+// Two patches meet at a fold where their normals at a shared node are further apart than
+// this (the sine of the angle between the lines, about 0.006 degrees; a pole's normal is a
+// limit to about 1e-6).
+constexpr double kFoldSine = 1e-4;
+
 // The unit normal r_u x r_v at (u, v); where the surface degenerates (a pole, a collapsed
 // side) the normal a millionth of the parameter box towards its centre, which is the limit
 // to that precision.
@@ -327,6 +332,7 @@ GeneratedModel generate_model(const SurfaceModel& model, std::shared_ptr<const c
     Vec2 normal;
     core::Metric2 metric;
     Vec3 surface_normal;
+    Vec3 fold_normal = Vec3::Zero();
     core::Matrix3 metric3;
     double alpha;
     int nc;
@@ -401,6 +407,12 @@ GeneratedModel generate_model(const SurfaceModel& model, std::shared_ptr<const c
         const int found = registry.find(x);
         if (found >= 0) {
           global[i] = found;
+          // A node of an earlier patch: where this patch's normal is not the same line, the
+          // model edge is a fold there (PointCloud::fold_normal).
+          GlobalNode& shared = nodes[static_cast<std::size_t>(found)];
+          const Vec3 here = unit_normal(*patch.surface, uv);
+          if (shared.patch != static_cast<int>(pi) && shared.fold_normal.isZero() && shared.surface_normal.cross(here).norm() > kFoldSine)
+            shared.fold_normal = here;
           continue;
         }
       }
@@ -477,6 +489,7 @@ GeneratedModel generate_model(const SurfaceModel& model, std::shared_ptr<const c
     }
     cloud.patch.push_back(n.patch);
     cloud.surface_normal.push_back(n.surface_normal);
+    cloud.fold_normal.push_back(n.fold_normal);
     cloud.metric3.push_back(n.metric3);
     out.quality.alpha.push_back(n.alpha);
     out.quality.nc.push_back(n.nc);

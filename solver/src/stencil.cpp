@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <optional>
 
 namespace mfp::solver {
 
@@ -27,12 +28,17 @@ struct SpaceAdaptor {
 };
 using SpaceTree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, SpaceAdaptor>, SpaceAdaptor, 3, std::size_t>;
 
-// A stencil node of another patch has its surface normal within about 25 degrees of the
-// centre's: across a model edge a smooth surface turns less than that over a stencil, and a
-// sharp edge (a fold) of more is not crossed, so that no stencil projects the other face's
-// nodes (which the tangent plane would foreshorten) and the nodes along a fold see one face.
-// Within a patch (smooth) any node within 60 degrees of the plane counts, however coarse the
-// cloud is against the curvature.
+// A node of another patch is projected onto the centre's tangent plane, as the nodes of the
+// centre's own patch are, where the patches meet smoothly: across a model edge a smooth
+// surface turns little over a stencil. Where they meet at a fold (the generator records the
+// other patch's normal at the fold's nodes, PointCloud::fold_normal) it is unfolded instead:
+// rotated about the line where the two tangent planes meet into the centre's plane, beyond
+// that line. For plane faces this is the isometry that flattens the fold, so the flat rows in
+// the plane are the surface's across the fold too; projecting would foreshorten the other
+// face by the cosine of the fold's angle, which no refinement removes. A node of another
+// patch whose normal turns more than about 25 degrees and that is not across a known fold is
+// not taken. Within a patch (smooth) any node within 60 degrees of the plane counts, however
+// coarse the cloud is against the curvature.
 constexpr double kLikeNormal = 0.9;
 
 // A stencil candidate: its metric distance from the centre, its node and its quadrant.
@@ -102,15 +108,27 @@ struct TangentPlane {
   core::Metric2 metric;
 };
 
-struct StencilBuilder::Impl {
+// What the unfolding across folds needs of a surface cloud: the tangent planes, the nodes on
+// model edges inside the surface (shared by two patches, or a seam) and, for each of them,
+// the direction into its own patch in space (zero elsewhere): the side of a fold it is on.
+// The nodes on folds (PointCloud::fold_normal) and the k-d tree of all positions find where
+// a path between two patches crosses a fold.
+struct SurfaceSides {
+  std::vector<TangentPlane> planes;
+  std::vector<char> edge_node;
+  std::vector<Vec3> inward;
+  std::vector<char> fold_node;
+  bool folds = false;
+  std::unique_ptr<SpaceAdaptor> adaptor;
+  std::unique_ptr<SpaceTree> tree;
+};
+
+struct StencilBuilder::Impl : SurfaceSides {
   core::PointIndex index;
   core::SegmentIndex segments;
   // Surface clouds: the tangent planes, a k-d tree of the positions, the blocking boundary
   // segments incident to each node, the longest of them, and which nodes bound the surface.
   bool surface = false;
-  std::vector<TangentPlane> planes;
-  std::unique_ptr<SpaceAdaptor> adaptor;
-  std::unique_ptr<SpaceTree> tree;
   std::vector<std::vector<int>> incident;  // per node: the other ends of its blocking segments
   double longest_segment = 0.0;
   std::vector<char> boundary_node;
@@ -150,6 +168,53 @@ TangentPlane tangent_plane(const Vec3& normal, const Eigen::Matrix3d& m3) {
 }
 }  // namespace
 
+namespace {
+// The unfolding of node j's tangent plane onto node i's: p and e, a point and the direction
+// of the line where the two planes meet; w_i = e x n_i and w_j = e x n_j, normal to the line
+// in each plane; vectors of j's plane map as v -> (v.e) e + k (v.w_j) w_i, the rotation about
+// the line that puts j's side of it (its own patch's) beyond it in i's plane, opposite i's.
+// A node on the model edge itself takes its side from its patch's nodes (inward).
+struct Fold {
+  Vec3 p, e, wi, wj;
+  double k = 1.0;
+  Vec3 map(const Vec3& v) const { return v.dot(e) * e + k * v.dot(wj) * wi; }
+  Vec3 unfolded(const Vec3& x) const { return p + map(x - p); }
+};
+
+// Node j is unfolded into node i's plane (kLikeNormal) when the two lie on different patches
+// of a model with folds, their planes meet at an angle, and the path from i to the unfolded
+// j crosses that line next to a fold node: one of the four nodes nearest to the crossing is
+// one. Otherwise (a smooth shared edge, two sheets of a thin part) j is projected.
+std::optional<Fold> unfolding(const SurfaceSides& m, const core::PointCloud& c, int i, int j) {
+  if (!m.folds || c.patch[i] == c.patch[j]) return std::nullopt;
+  const Vec3 &ni = m.planes[i].n, &nj = m.planes[j].n;
+  Fold f;
+  f.e = ni.cross(nj);
+  const double s = f.e.norm();
+  if (!(s > 1e-6)) return std::nullopt;
+  f.e /= s;
+  f.wi = f.e.cross(ni);
+  f.wj = f.e.cross(nj);
+  // p = x_i + a w_i lies in j's plane: n_j . w_i = e . (n_i x n_j) = s.
+  const double a = nj.dot(c.xyz[j] - c.xyz[i]) / s;
+  f.p = c.xyz[i] + a * f.wi;
+  auto sign = [](double v) { return v < 0.0 ? -1.0 : 1.0; };
+  const double side_i = m.edge_node[i] ? sign(m.inward[i].dot(f.wi)) : sign(-a);
+  const double side_j = m.edge_node[j] ? sign(m.inward[j].dot(f.wj)) : sign(f.wj.dot(c.xyz[j] - f.p));
+  f.k = -side_i * side_j;
+  const Vec3 y = f.unfolded(c.xyz[j]);
+  const double si = f.wi.dot(c.xyz[i] - f.p), sj = f.wi.dot(y - f.p);
+  const double tau = si == sj ? 0.0 : std::clamp(si / (si - sj), 0.0, 1.0);
+  const Vec3 at = c.xyz[i] + tau * (y - c.xyz[i]);
+  const double query[3] = {at.x(), at.y(), at.z()};
+  std::size_t nearest[4];
+  double nearest_d2[4];
+  const std::size_t found = m.tree->knnSearch(query, 4, nearest, nearest_d2);
+  if (std::none_of(nearest, nearest + found, [&](std::size_t q) { return m.fold_node[q] != 0; })) return std::nullopt;
+  return f;
+}
+}  // namespace
+
 StencilBuilder::StencilBuilder(const core::PointCloud& cloud)
     : cloud_(cloud),
       impl_(std::make_unique<Impl>(cloud.patch.empty() ? bounds_of(cloud) : core::Box2::around(Vec2::Zero(), 1.0, 1.0),
@@ -183,12 +248,33 @@ StencilBuilder::StencilBuilder(const core::PointCloud& cloud)
     m.incident[seg[1]].push_back(seg[0]);
     m.longest_segment = std::max(m.longest_segment, (cloud.xyz[seg[0]] - cloud.xyz[seg[1]]).norm());
   }
+  m.fold_node.assign(n, 0);
+  for (std::size_t i = 0; i < cloud.fold_normal.size() && i < n; ++i) m.fold_node[i] = !cloud.fold_normal[i].isZero();
+  m.folds = std::any_of(m.fold_node.begin(), m.fold_node.end(), [](char f) { return f != 0; });
+  // The nodes on model edges inside the surface, and the side of the edge their patch is on:
+  // the mean offset of the nearest nodes of the same patch off the edges.
+  m.edge_node.assign(n, 0);
+  m.inward.assign(n, Vec3::Zero());
+  std::vector<std::size_t> near(16);
+  std::vector<double> dist2(16);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (cloud.kind[i] == core::NodeKind::Interior) continue;
+    for (int c : {cloud.curve[i], cloud.curve_prev[i]})
+      if (c >= 0 && cloud.curve_inside[static_cast<std::size_t>(c)]) m.edge_node[i] = 1;
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!m.edge_node[i]) continue;
+    const double query[3] = {cloud.xyz[i].x(), cloud.xyz[i].y(), cloud.xyz[i].z()};
+    const std::size_t found = m.tree->knnSearch(query, std::min<std::size_t>(16, n), near.data(), dist2.data());
+    Vec3 inside = Vec3::Zero();
+    for (std::size_t k = 0; k < found; ++k)
+      if (cloud.patch[near[k]] == cloud.patch[i] && !m.edge_node[near[k]]) inside += cloud.xyz[near[k]] - cloud.xyz[i];
+    m.inward[i] = inside - m.planes[i].n.dot(inside) * m.planes[i].n;
+  }
   // The conormal of a boundary node: normal in its plane to the chord between its two
   // boundary neighbours (to the one segment at an end), turned away from the nearest nodes
   // that are not on the boundary.
   m.conormal.assign(n, Vec2::Zero());
-  std::vector<std::size_t> near(16);
-  std::vector<double> dist2(16);
   for (std::size_t i = 0; i < n; ++i) {
     const auto& nb = m.incident[i];
     if (!m.boundary_node[i] || nb.empty()) continue;
@@ -211,6 +297,11 @@ Eigen::Matrix2d StencilBuilder::to_frame_of(int i, int j) const {
   if (!impl_->surface) return Eigen::Matrix2d::Identity();
   const TangentPlane &a = impl_->planes[i], &b = impl_->planes[j];
   Eigen::Matrix2d r;
+  if (const auto f = unfolding(*impl_, cloud_, i, j)) {
+    const Vec3 b1 = f->map(b.t1), b2 = f->map(b.t2);
+    r << a.t1.dot(b1), a.t1.dot(b2), a.t2.dot(b1), a.t2.dot(b2);
+    return r;
+  }
   r << a.t1.dot(b.t1), a.t1.dot(b.t2), a.t2.dot(b.t1), a.t2.dot(b.t2);
   return r;
 }
@@ -236,7 +327,8 @@ const core::Metric2& StencilBuilder::metric(int i) const { return impl_->surface
 Vec2 StencilBuilder::local(int i, int j) const {
   if (!impl_->surface) return cloud_.uv[j];
   const TangentPlane& t = impl_->planes[i];
-  const Vec3 d = cloud_.xyz[j] - cloud_.xyz[i];
+  const auto f = unfolding(*impl_, cloud_, i, j);
+  const Vec3 d = (f ? f->unfolded(cloud_.xyz[j]) : cloud_.xyz[j]) - cloud_.xyz[i];
   return Vec2(t.t1.dot(d), t.t2.dot(d));
 }
 
@@ -351,11 +443,15 @@ std::vector<int> StencilBuilder::build_on_surface(int i, int n, const core::Metr
         const int j = static_cast<int>(jj);
         if (im.boundary_node[j]) walls.push_back(j);
         if (j == i) continue;
-        const Vec3 d = cloud_.xyz[j] - x0;
-        const double dn = plane.n.dot(d);
-        // Not from across a thin part: within 60 degrees of the plane; not across a fold.
-        if (std::abs(dn) > 0.5 * d.norm()) continue;
-        if (cloud_.patch[j] != cloud_.patch[i] && std::abs(plane.n.dot(cloud_.surface_normal[j])) < kLikeNormal) continue;
+        Vec3 d = cloud_.xyz[j] - x0;
+        if (const auto f = unfolding(im, cloud_, i, j)) {
+          d = f->unfolded(cloud_.xyz[j]) - x0;
+        } else {
+          // Not from across a thin part (within 60 degrees of the plane), nor from across a
+          // turn of more than about 25 degrees between patches that is no known fold.
+          if (std::abs(plane.n.dot(d)) > 0.5 * d.norm()) continue;
+          if (cloud_.patch[j] != cloud_.patch[i] && std::abs(plane.n.dot(cloud_.surface_normal[j])) < kLikeNormal) continue;
+        }
         const Vec2 q(plane.t1.dot(d), plane.t2.dot(d));
         const double dm = (L * q).norm();
         if (dm > radius) continue;

@@ -143,6 +143,87 @@ TEST(SurfaceSolver, AMultiPatchModelWithTwelveSharedEdgesIsSecondOrder) {
                       true);
 }
 
+// Folds: plane patches meeting at sharp model edges. The stepped plate's folds of 60 degrees,
+// and the same plate with folds of 10 degrees (which the projection onto a tangent plane
+// would foreshorten by the cosine of the angle, an error no refinement removes), are the
+// rectangle of arc lengths unfolded: second order, no loss along the folds.
+TEST(SurfaceSolver, APlateFoldedTwiceIsSecondOrderAcrossItsFolds) {
+  expect_second_order(refine("cases/surfaces/folded-plate.yaml", "h: 0.05", {"h: 0.1", "h: 0.05", "h: 0.025", "h: 0.0125"}), true);
+  // Folds of 10 degrees: the ramp's top at (1 + cos 10, sin 10), s = x + tan(5 deg) z.
+  std::string text = slurp(test::source_path("cases/surfaces/folded-plate.yaml"));
+  for (const auto& [from, to] :
+       std::vector<std::pair<std::string, std::string>>{{"1.5, 1, 0.8660254037844386", "1.984807753012208, 1, 0.17364817766693033"},
+                                                        {"1.5, 0, 0.8660254037844386", "1.984807753012208, 0, 0.17364817766693033"},
+                                                        {"2.5, 0, 0.8660254037844386", "2.984807753012208, 0, 0.17364817766693033"},
+                                                        {"2.5, 1, 0.8660254037844386", "2.984807753012208, 1, 0.17364817766693033"}})
+    for (std::size_t at; (at = text.find(from)) != std::string::npos;) text.replace(at, from.size(), to);
+  for (std::size_t at; (at = text.find("0.5773502691896258")) != std::string::npos;) text.replace(at, 18, "0.08748866352592401");
+  std::vector<SurfaceRun> runs;
+  for (const char* h : {"h: 0.1", "h: 0.05", "h: 0.025", "h: 0.0125"}) runs.push_back(run_surface(replaced(text, "h: 0.05", h)));
+  expect_second_order(runs, true);
+}
+
+// The unfolding itself, on a plate folded at a right angle along x = 1 (the floor z = 0,
+// the wall x = 1): the generator marks exactly the fold's nodes; a stencil's node across the
+// fold sits where the flattened plate has it (at arc length 1 + z along x), and the frames'
+// transport takes the wall's upward direction to the floor's +x.
+TEST(SurfaceSolver, NodesAcrossAFoldAreUnfoldedIntoTheCentresPlane) {
+  const std::string text =
+      "name: fold\n"
+      "geometry:\n"
+      "  surfaces:\n"
+      "    - {id: floor, type: bilinear, corners: [[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0]]}\n"
+      "    - {id: wall, type: bilinear, corners: [[1, 0, 0], [1, 0, 1], [1, 1, 1], [1, 1, 0]]}\n"
+      "  patches:\n"
+      "    - {id: floor, surface: floor, sides: {u_max: fold}}\n"
+      "    - {id: wall, surface: wall, sides: {u_min: fold}}\n"
+      "metric:\n"
+      "  h: 0.1\n";
+  const auto dir = test::temp_dir("surface-unfold");
+  const io::Case c = io::read_case(test::write_file(dir / "case.yaml", text));
+  const io::GeneratedCase g = io::generate(c);
+  const core::PointCloud& cloud = g.result.cloud;
+  ASSERT_EQ(cloud.fold_normal.size(), cloud.size());
+  std::size_t folds = 0;
+  for (std::size_t i = 0; i < cloud.size(); ++i) {
+    const bool on_fold = std::abs(cloud.xyz[i].x() - 1.0) < 1e-12 && std::abs(cloud.xyz[i].z()) < 1e-12;
+    EXPECT_EQ(!cloud.fold_normal[i].isZero(), on_fold) << "node " << i;
+    if (on_fold) {
+      ++folds;
+      EXPECT_NEAR(std::abs(cloud.fold_normal[i].dot(cloud.surface_normal[i])), 0.0, 1e-12);
+    }
+  }
+  EXPECT_EQ(folds, 11u);
+  // Arc-length coordinates of the flattened plate: (x + z, y).
+  auto flat = [&](int i) { return core::Vec2(cloud.xyz[i].x() + cloud.xyz[i].z(), cloud.xyz[i].y()); };
+  const solver::StencilBuilder builder(cloud);
+  std::size_t across = 0;
+  for (std::size_t ii = 0; ii < cloud.size(); ++ii) {
+    const int i = static_cast<int>(ii);
+    for (int j : builder.build(i, 12)) {
+      const core::Vec2 d = builder.local(i, j);
+      EXPECT_NEAR(d.norm(), (flat(j) - flat(i)).norm(), 1e-12) << i << " -> " << j;
+      if (cloud.patch[i] == cloud.patch[j] || !cloud.fold_normal[i].isZero() || !cloud.fold_normal[j].isZero()) continue;
+      ++across;
+      // The direction along the fold stays; the far face's direction away from the fold is
+      // the near face's direction towards it, continued.
+      const bool i_on_floor = cloud.xyz[ii].z() < 1e-12;
+      const core::Vec3 up_i = i_on_floor ? core::Vec3::UnitX() : core::Vec3::UnitZ();
+      const core::Vec3 up_j = i_on_floor ? core::Vec3::UnitZ() : core::Vec3::UnitX();
+      const Eigen::Matrix2d r = builder.to_frame_of(i, j);
+      EXPECT_LT((r * builder.tangent_components(j, core::Vec3::UnitY()) - builder.tangent_components(i, core::Vec3::UnitY())).norm(),
+                1e-12);
+      EXPECT_LT((r * builder.tangent_components(j, up_j) - builder.tangent_components(i, up_i)).norm(), 1e-12);
+    }
+  }
+  EXPECT_GT(across, 10u);
+}
+
+// The paper's corner with plane faces: four folds of 32 degrees and a cone point at the apex.
+TEST(SurfaceSolver, ARoofOfFourFoldsAndAConePointIsSecondOrder) {
+  expect_second_order(refine("cases/surfaces/folded-roof.yaml", "h: 0.05", {"h: 0.1", "h: 0.05", "h: 0.025", "h: 0.0125"}), true);
+}
+
 // Convection-diffusion with the streamline stabilisation active (cell Peclet 5 to 1.25): the
 // velocity's tangential part and the FIC terms in the tangent planes.
 TEST(SurfaceSolver, ConvectionDiffusionOnTheSphereConverges) {

@@ -36,6 +36,9 @@ struct PointCloud {
   // per curve: 1 when the curve is a model edge inside the surface (shared by two patches,
   // or a seam a patch uses twice), which is no boundary of the surface.
   std::vector<Vec3> surface_normal;
+  // On surface models, per node on a model edge where two patches meet at an angle (a fold):
+  // the unit normal of the other patch there; zero elsewhere. May be empty (no folds known).
+  std::vector<Vec3> fold_normal;
   std::vector<Eigen::Matrix3d> metric3;
   std::vector<char> curve_inside;
 
