@@ -333,6 +333,7 @@ GeneratedModel generate_model(const SurfaceModel& model, std::shared_ptr<const c
     core::Metric2 metric;
     Vec3 surface_normal;
     Vec3 fold_normal = Vec3::Zero();
+    int fold_patch = -1;
     core::Matrix3 metric3;
     double alpha;
     int nc;
@@ -411,8 +412,10 @@ GeneratedModel generate_model(const SurfaceModel& model, std::shared_ptr<const c
           // model edge is a fold there (PointCloud::fold_normal).
           GlobalNode& shared = nodes[static_cast<std::size_t>(found)];
           const Vec3 here = unit_normal(*patch.surface, uv);
-          if (shared.patch != static_cast<int>(pi) && shared.fold_normal.isZero() && shared.surface_normal.cross(here).norm() > kFoldSine)
+          if (shared.patch != static_cast<int>(pi) && shared.fold_normal.isZero() && shared.surface_normal.cross(here).norm() > kFoldSine) {
             shared.fold_normal = here;
+            shared.fold_patch = static_cast<int>(pi);
+          }
           continue;
         }
       }
@@ -490,6 +493,7 @@ GeneratedModel generate_model(const SurfaceModel& model, std::shared_ptr<const c
     cloud.patch.push_back(n.patch);
     cloud.surface_normal.push_back(n.surface_normal);
     cloud.fold_normal.push_back(n.fold_normal);
+    cloud.fold_patch.push_back(n.fold_patch);
     cloud.metric3.push_back(n.metric3);
     out.quality.alpha.push_back(n.alpha);
     out.quality.nc.push_back(n.nc);

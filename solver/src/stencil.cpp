@@ -121,6 +121,11 @@ struct SurfaceSides {
   bool folds = false;
   std::unique_ptr<SpaceAdaptor> adaptor;
   std::unique_ptr<SpaceTree> tree;
+  // The fold nodes' positions, ids and k-d tree.
+  std::vector<Vec3> fold_points;
+  std::vector<int> fold_ids;
+  std::unique_ptr<SpaceAdaptor> fold_adaptor;
+  std::unique_ptr<SpaceTree> fold_tree;
 };
 
 struct StencilBuilder::Impl : SurfaceSides {
@@ -169,11 +174,12 @@ TangentPlane tangent_plane(const Vec3& normal, const Eigen::Matrix3d& m3) {
 }  // namespace
 
 namespace {
-// The unfolding of node j's tangent plane onto node i's: p and e, a point and the direction
-// of the line where the two planes meet; w_i = e x n_i and w_j = e x n_j, normal to the line
-// in each plane; vectors of j's plane map as v -> (v.e) e + k (v.w_j) w_i, the rotation about
-// the line that puts j's side of it (its own patch's) beyond it in i's plane, opposite i's.
-// A node on the model edge itself takes its side from its patch's nodes (inward).
+// The unfolding of node j's face onto node i's across a fold: p and e, a point and the
+// direction of the fold's line; w_i = e x n_i and w_j = e x n_j, normal to it in the two
+// faces' planes there; vectors map as v -> (v.e) e + k (v.w_j) w_i (the component along n_j
+// dropped), the rotation about the line that puts j's side of it (its own patch's) beyond it
+// in i's plane, opposite i's. A node on a model edge itself takes its side from its patch's
+// nodes (inward).
 struct Fold {
   Vec3 p, e, wi, wj;
   double k = 1.0;
@@ -181,14 +187,50 @@ struct Fold {
   Vec3 unfolded(const Vec3& x) const { return p + map(x - p); }
 };
 
+double side_sign(double v) { return v < 0.0 ? -1.0 : 1.0; }
+
+// The rotation's sense: j's side of the line goes opposite i's.
+void orient(Fold& f, const SurfaceSides& m, const core::PointCloud& c, int i, int j) {
+  const double side_i = m.edge_node[i] ? side_sign(m.inward[i].dot(f.wi)) : side_sign(f.wi.dot(c.xyz[i] - f.p));
+  const double side_j = m.edge_node[j] ? side_sign(m.inward[j].dot(f.wj)) : side_sign(f.wj.dot(c.xyz[j] - f.p));
+  f.k = -side_i * side_j;
+}
+
 // Node j is unfolded into node i's plane (kLikeNormal) when the two lie on different patches
-// of a model with folds, their planes meet at an angle, and the path from i to the unfolded
-// j crosses that line next to a fold node: one of the four nodes nearest to the crossing is
-// one. Otherwise (a smooth shared edge, two sheets of a thin part) j is projected.
+// of a model with folds and
+// - a node of the fold between the two patches is nearer to i than j is: then about the
+//   fold's line at the one nearest to i, with the two patches' normals there (exact for
+//   plane faces and straight folds; one line for all of i's stencil, so one chart), j's
+//   face taken in its tangent plane there;
+// - else (where more than two patches meet: the fold nodes record one other patch each),
+//   when their planes meet at an angle and the path from i to j unfolded about that line
+//   crosses it next to a fold node (one of the four nodes nearest to the crossing is one).
+// Otherwise (a smooth shared edge, two sheets of a thin part) j is projected.
 std::optional<Fold> unfolding(const SurfaceSides& m, const core::PointCloud& c, int i, int j) {
   if (!m.folds || c.patch[i] == c.patch[j]) return std::nullopt;
-  const Vec3 &ni = m.planes[i].n, &nj = m.planes[j].n;
+  const int pa = c.patch[i], pb = c.patch[j];
   Fold f;
+  if (c.fold_patch.size() == c.size()) {
+    const double reach2 = (c.xyz[j] - c.xyz[i]).squaredNorm() * (1.0 + 1e-9);
+    const double query[3] = {c.xyz[i].x(), c.xyz[i].y(), c.xyz[i].z()};
+    std::size_t near[8];
+    double near_d2[8];
+    const std::size_t found = m.fold_tree->knnSearch(query, std::min<std::size_t>(8, m.fold_ids.size()), near, near_d2);
+    for (std::size_t k = 0; k < found && near_d2[k] <= reach2; ++k) {
+      const int e = m.fold_ids[near[k]];
+      const int other = c.fold_patch[e];
+      if (!((c.patch[e] == pa && other == pb) || (c.patch[e] == pb && other == pa))) continue;
+      const Vec3& na = c.patch[e] == pa ? c.surface_normal[e] : c.fold_normal[e];
+      const Vec3& nb = c.patch[e] == pa ? c.fold_normal[e] : c.surface_normal[e];
+      f.e = na.cross(nb).normalized();
+      f.p = c.xyz[e];
+      f.wi = f.e.cross(na);
+      f.wj = f.e.cross(nb);
+      orient(f, m, c, i, j);
+      return f;
+    }
+  }
+  const Vec3 &ni = m.planes[i].n, &nj = m.planes[j].n;
   f.e = ni.cross(nj);
   const double s = f.e.norm();
   if (!(s > 1e-6)) return std::nullopt;
@@ -196,12 +238,8 @@ std::optional<Fold> unfolding(const SurfaceSides& m, const core::PointCloud& c, 
   f.wi = f.e.cross(ni);
   f.wj = f.e.cross(nj);
   // p = x_i + a w_i lies in j's plane: n_j . w_i = e . (n_i x n_j) = s.
-  const double a = nj.dot(c.xyz[j] - c.xyz[i]) / s;
-  f.p = c.xyz[i] + a * f.wi;
-  auto sign = [](double v) { return v < 0.0 ? -1.0 : 1.0; };
-  const double side_i = m.edge_node[i] ? sign(m.inward[i].dot(f.wi)) : sign(-a);
-  const double side_j = m.edge_node[j] ? sign(m.inward[j].dot(f.wj)) : sign(f.wj.dot(c.xyz[j] - f.p));
-  f.k = -side_i * side_j;
+  f.p = c.xyz[i] + nj.dot(c.xyz[j] - c.xyz[i]) / s * f.wi;
+  orient(f, m, c, i, j);
   const Vec3 y = f.unfolded(c.xyz[j]);
   const double si = f.wi.dot(c.xyz[i] - f.p), sj = f.wi.dot(y - f.p);
   const double tau = si == sj ? 0.0 : std::clamp(si / (si - sj), 0.0, 1.0);
@@ -251,6 +289,16 @@ StencilBuilder::StencilBuilder(const core::PointCloud& cloud)
   m.fold_node.assign(n, 0);
   for (std::size_t i = 0; i < cloud.fold_normal.size() && i < n; ++i) m.fold_node[i] = !cloud.fold_normal[i].isZero();
   m.folds = std::any_of(m.fold_node.begin(), m.fold_node.end(), [](char f) { return f != 0; });
+  if (m.folds) {
+    for (std::size_t i = 0; i < n; ++i)
+      if (m.fold_node[i]) {
+        m.fold_ids.push_back(static_cast<int>(i));
+        m.fold_points.push_back(cloud.xyz[i]);
+      }
+    m.fold_adaptor = std::make_unique<SpaceAdaptor>(SpaceAdaptor{&m.fold_points});
+    m.fold_tree = std::make_unique<SpaceTree>(3, *m.fold_adaptor, nanoflann::KDTreeSingleIndexAdaptorParams(10));
+    m.fold_tree->buildIndex();
+  }
   // The nodes on model edges inside the surface, and the side of the edge their patch is on:
   // the mean offset of the nearest nodes of the same patch off the edges.
   m.edge_node.assign(n, 0);

@@ -219,6 +219,36 @@ TEST(SurfaceSolver, NodesAcrossAFoldAreUnfoldedIntoTheCentresPlane) {
   EXPECT_GT(across, 10u);
 }
 
+// The paper's own corner: four bilinear (curved) patches whose straight ridges are folds of
+// 33 degrees at the apex to 11 at the eaves. No closed-form solution: f = 1, u = 0 on the
+// eaves, and the apex's value over four spacings converges at second order (the increments
+// fall by 4 or more; unfolded about each pair of tangent planes instead of the faces' planes
+// at the fold they fell by 1.4 and 2.7).
+TEST(SurfaceSolver, TheApexOfThePapersCurvedCornerConvergesAtSecondOrder) {
+  std::string text = slurp(test::source_path("cases/paper/corner.yaml"));
+  text = replaced(text, "  h: 0.025 + 0.1 * sqrt(x^2 + y^2 + (z - 0.4)^2)\n",
+                  "  h: 0.1\nproblem:\n  source: 1\n  boundary:\n    - {curves: [p0.u_max, p0.v_max, p1.u_max, p1.v_max, "
+                  "p2.u_max, p2.v_max, p3.u_max, p3.v_max], type: dirichlet, value: 0}\n");
+  std::vector<double> apex;
+  for (const char* h : {"h: 0.1", "h: 0.05", "h: 0.025", "h: 0.0125"}) {
+    const auto dir = test::temp_dir("surface-corner");
+    const io::Case c = io::read_case(test::write_file(dir / "case.yaml", replaced(text, "h: 0.1", h)));
+    const io::GeneratedCase g = io::generate(c);
+    const core::PointCloud& cloud = g.result.cloud;
+    const solver::Solution s = solver::solve(cloud, io::make_problem(c), c.solver);
+    ASSERT_TRUE(s.summary.converged) << s.summary.message;
+    EXPECT_EQ(s.summary.stencils_failed, 0u);
+    for (std::size_t i = 0; i < cloud.size(); ++i)
+      if ((cloud.xyz[i] - core::Vec3(0.0, 0.0, 0.4)).norm() < 1e-12) apex.push_back(s.u[i]);
+  }
+  ASSERT_EQ(apex.size(), 4u);
+  const double d1 = apex[1] - apex[0], d2 = apex[2] - apex[1], d3 = apex[3] - apex[2];
+  RecordProperty("increments", std::to_string(d1) + " " + std::to_string(d2) + " " + std::to_string(d3));
+  EXPECT_GT(std::abs(d1), 4.0 * std::abs(d2));
+  EXPECT_GT(std::abs(d2), 3.0 * std::abs(d3));
+  EXPECT_NEAR(apex[3], 0.32199, 1e-4);
+}
+
 // The paper's corner with plane faces: four folds of 32 degrees and a cone point at the apex.
 TEST(SurfaceSolver, ARoofOfFourFoldsAndAConePointIsSecondOrder) {
   expect_second_order(refine("cases/surfaces/folded-roof.yaml", "h: 0.05", {"h: 0.1", "h: 0.05", "h: 0.025", "h: 0.0125"}), true);

@@ -37,8 +37,10 @@ struct PointCloud {
   // or a seam a patch uses twice), which is no boundary of the surface.
   std::vector<Vec3> surface_normal;
   // On surface models, per node on a model edge where two patches meet at an angle (a fold):
-  // the unit normal of the other patch there; zero elsewhere. May be empty (no folds known).
+  // the unit normal there of the other patch, and that patch (the first other one where more
+  // than two meet); zero and -1 elsewhere. May be empty (no folds known).
   std::vector<Vec3> fold_normal;
+  std::vector<int> fold_patch;
   std::vector<Eigen::Matrix3d> metric3;
   std::vector<char> curve_inside;
 
