@@ -196,15 +196,20 @@ NextMetrics next_metrics(const core::PointCloud& cloud, const std::vector<double
   // On a surface the spacing also resolves the geometry: at most an eighth of the radius of
   // curvature (the normal turns by about 7 degrees from node to node, and by about 20 over
   // the estimate's stencil of three spacings' reach), with the curvature estimated from the
-  // normals of the node's neighbours, max |n_j - n_i| / |x_j - x_i|. The tangent-plane
-  // operators' error terms grow with curvature times spacing (docs/surfaces.md).
+  // normals of the node's neighbours, max |n_j - n_i| / |x_j - x_i| (n_j turned to n_i's side
+  // of the surface where two patches are oriented apart); not across a fold, which no spacing
+  // resolves and the unfolded stencils need not (docs/surfaces.md, "Folds"). The
+  // tangent-plane operators' error terms grow with curvature times spacing.
   std::vector<double> h_geometry(n, std::numeric_limits<double>::infinity());
   if (surface)
     for (std::size_t i = 0; i < n; ++i) {
       double kappa = 0.0;
+      const core::Vec3& ni = cloud.surface_normal[i];
       for (int j : neighbours[i]) {
         const double d = (cloud.xyz[j] - cloud.xyz[i]).norm();
-        if (d > 0.0) kappa = std::max(kappa, (cloud.surface_normal[j] - cloud.surface_normal[i]).norm() / d);
+        if (!(d > 0.0) || stencils.across_fold(static_cast<int>(i), j)) continue;
+        const core::Vec3& nj = cloud.surface_normal[j];
+        kappa = std::max(kappa, (ni.dot(nj) < 0.0 ? core::Vec3(nj + ni) : core::Vec3(nj - ni)).norm() / d);
       }
       if (kappa > 0.0) h_geometry[i] = 0.125 / kappa;
     }

@@ -7,7 +7,10 @@
 #include <nanoflann.hpp>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <cstdint>
+#include <limits>
 #include <numbers>
 #include <optional>
 
@@ -126,6 +129,13 @@ struct SurfaceSides {
   std::vector<int> fold_ids;
   std::unique_ptr<SpaceAdaptor> fold_adaptor;
   std::unique_ptr<SpaceTree> fold_tree;
+  // The nodes that bound the surface: positions, ids, k-d tree (none without a boundary).
+  std::vector<Vec3> boundary_points;
+  std::vector<int> boundary_ids;
+  std::unique_ptr<SpaceAdaptor> boundary_adaptor;
+  std::unique_ptr<SpaceTree> boundary_tree;
+  // A number of its own for every builder (the per-thread cache of unfolding() is keyed by it).
+  std::uint64_t serial = 0;
 };
 
 struct StencilBuilder::Impl : SurfaceSides {
@@ -211,21 +221,47 @@ std::optional<Fold> unfolding(const SurfaceSides& m, const core::PointCloud& c, 
   const int pa = c.patch[i], pb = c.patch[j];
   Fold f;
   if (c.fold_patch.size() == c.size()) {
-    const double reach2 = (c.xyz[j] - c.xyz[i]).squaredNorm() * (1.0 + 1e-9);
-    const double query[3] = {c.xyz[i].x(), c.xyz[i].y(), c.xyz[i].z()};
-    std::size_t near[8];
-    double near_d2[8];
-    const std::size_t found = m.fold_tree->knnSearch(query, std::min<std::size_t>(8, m.fold_ids.size()), near, near_d2);
-    for (std::size_t k = 0; k < found && near_d2[k] <= reach2; ++k) {
-      const int e = m.fold_ids[near[k]];
-      const int other = c.fold_patch[e];
-      if (!((c.patch[e] == pa && other == pb) || (c.patch[e] == pb && other == pa))) continue;
-      const Vec3& na = c.patch[e] == pa ? c.surface_normal[e] : c.fold_normal[e];
-      const Vec3& nb = c.patch[e] == pa ? c.fold_normal[e] : c.surface_normal[e];
-      f.e = na.cross(nb).normalized();
-      f.p = c.xyz[e];
-      f.wi = f.e.cross(na);
-      f.wj = f.e.cross(nb);
+    // The fold line towards patch pb, once per centre and patch (a centre's stencil and its
+    // visibility tests ask for many nodes of the same few patches): per thread, the last
+    // centre's lines, with the squared distance of their fold node (infinite: none).
+    struct Line {
+      int patch;
+      double d2;
+      Fold fold;
+    };
+    thread_local std::uint64_t cached_serial = 0;
+    thread_local int cached_centre = -1;
+    thread_local std::vector<Line> lines;
+    if (cached_serial != m.serial || cached_centre != i) {
+      cached_serial = m.serial;
+      cached_centre = i;
+      lines.clear();
+    }
+    auto line = std::find_if(lines.begin(), lines.end(), [&](const Line& l) { return l.patch == pb; });
+    if (line == lines.end()) {
+      Line l{pb, std::numeric_limits<double>::infinity(), {}};
+      const double query[3] = {c.xyz[i].x(), c.xyz[i].y(), c.xyz[i].z()};
+      std::size_t near[8];
+      double near_d2[8];
+      const std::size_t found = m.fold_tree->knnSearch(query, std::min<std::size_t>(8, m.fold_ids.size()), near, near_d2);
+      for (std::size_t k = 0; k < found; ++k) {
+        const int e = m.fold_ids[near[k]];
+        const int other = c.fold_patch[e];
+        if (!((c.patch[e] == pa && other == pb) || (c.patch[e] == pb && other == pa))) continue;
+        const Vec3& na = c.patch[e] == pa ? c.surface_normal[e] : c.fold_normal[e];
+        const Vec3& nb = c.patch[e] == pa ? c.fold_normal[e] : c.surface_normal[e];
+        l.d2 = near_d2[k];
+        l.fold.e = na.cross(nb).normalized();
+        l.fold.p = c.xyz[e];
+        l.fold.wi = l.fold.e.cross(na);
+        l.fold.wj = l.fold.e.cross(nb);
+        break;
+      }
+      lines.push_back(l);
+      line = lines.end() - 1;
+    }
+    if (line->d2 <= (c.xyz[j] - c.xyz[i]).squaredNorm() * (1.0 + 1e-9)) {
+      f = line->fold;
       orient(f, m, c, i, j);
       return f;
     }
@@ -279,6 +315,16 @@ StencilBuilder::StencilBuilder(const core::PointCloud& cloud)
     for (int c : {cloud.curve[i], cloud.curve_prev[i]})
       if (c >= 0 && !cloud.curve_inside[static_cast<std::size_t>(c)]) m.boundary_node[i] = 1;
   }
+  for (std::size_t i = 0; i < n; ++i)
+    if (m.boundary_node[i]) {
+      m.boundary_ids.push_back(static_cast<int>(i));
+      m.boundary_points.push_back(cloud.xyz[i]);
+    }
+  if (!m.boundary_ids.empty()) {
+    m.boundary_adaptor = std::make_unique<SpaceAdaptor>(SpaceAdaptor{&m.boundary_points});
+    m.boundary_tree = std::make_unique<SpaceTree>(3, *m.boundary_adaptor, nanoflann::KDTreeSingleIndexAdaptorParams(10));
+    m.boundary_tree->buildIndex();
+  }
   m.incident.assign(n, {});
   for (const auto& seg : cloud.segments) {
     if (!m.boundary_node[seg[0]] || !m.boundary_node[seg[1]]) continue;
@@ -289,6 +335,8 @@ StencilBuilder::StencilBuilder(const core::PointCloud& cloud)
   m.fold_node.assign(n, 0);
   for (std::size_t i = 0; i < cloud.fold_normal.size() && i < n; ++i) m.fold_node[i] = !cloud.fold_normal[i].isZero();
   m.folds = std::any_of(m.fold_node.begin(), m.fold_node.end(), [](char f) { return f != 0; });
+  static std::atomic<std::uint64_t> builders{0};
+  m.serial = ++builders;
   if (m.folds) {
     for (std::size_t i = 0; i < n; ++i)
       if (m.fold_node[i]) {
@@ -340,6 +388,8 @@ StencilBuilder::StencilBuilder(const core::PointCloud& cloud)
 }
 
 Vec2 StencilBuilder::conormal(int i) const { return impl_->surface ? impl_->conormal[i] : Vec2::Zero(); }
+
+bool StencilBuilder::across_fold(int i, int j) const { return impl_->surface && unfolding(*impl_, cloud_, i, j).has_value(); }
 
 Eigen::Matrix2d StencilBuilder::to_frame_of(int i, int j) const {
   if (!impl_->surface) return Eigen::Matrix2d::Identity();
@@ -481,15 +531,26 @@ std::vector<int> StencilBuilder::build_on_surface(int i, int n, const core::Metr
     for (int attempt = 0; attempt < 12; ++attempt, radius *= 1.5) {
       cand.clear();
       walls.clear();
-      const double reach = radius * h_max + im.longest_segment;
+      // The walls: the boundary nodes within the metric disc's reach (radius h_max) plus the
+      // longest segment, whose segments may cross a chord to a candidate. The candidates:
+      // the nodes within that reach plus the longest segment, but at most twice the reach (a
+      // projected candidate is within 60 degrees of the plane, at most 1.16 times further in
+      // space than in the plane; an unfolded one is no nearer in the plane than in space).
+      const double disc = radius * h_max;
+      const double reach = disc + im.longest_segment;
       const double query[3] = {x0.x(), x0.y(), x0.z()};
       nanoflann::SearchParams params;
       params.sorted = false;
+      if (im.boundary_tree) {
+        found.clear();
+        im.boundary_tree->radiusSearch(query, reach * reach, found, params);
+        for (const auto& [k, dist2] : found) walls.push_back(im.boundary_ids[k]);
+      }
+      const double ball = disc + std::min(im.longest_segment, disc);
       found.clear();
-      im.tree->radiusSearch(query, reach * reach, found, params);
+      im.tree->radiusSearch(query, ball * ball, found, params);
       for (const auto& [jj, dist2] : found) {
         const int j = static_cast<int>(jj);
-        if (im.boundary_node[j]) walls.push_back(j);
         if (j == i) continue;
         Vec3 d = cloud_.xyz[j] - x0;
         if (const auto f = unfolding(im, cloud_, i, j)) {

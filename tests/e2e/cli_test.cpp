@@ -812,6 +812,44 @@ TEST(CliAdapt, SmallAdaptiveRunWritesLevelsAndAFallingConvergenceTable) {
 // The adaptive loop on a surface model (docs/surfaces.md): a peak on the sphere of two
 // patches, its metrics fitted in the tangent planes and written in space (background.csv of
 // 3D tensors), the levels regenerated on the model; a cut run resumes to the same clouds.
+// Across folds (cases/surfaces/folded-peak.yaml with a budget of 12000 points): the loop
+// refines the peak that straddles the lower fold and leaves the far face alone (the geometry
+// bound took a fold for curvature and refined both folds without end), with the rate, the
+// effectivity and the 3x of issue 16 on its last four levels.
+TEST(CliAdapt, AcrossFoldsTheLoopRefinesThePeakAndNotTheFolds) {
+  const auto dir = test::temp_dir("cli-adapt-fold");
+  std::string text = slurp(test::source_path("cases/surfaces/folded-peak.yaml"));
+  const auto at = text.find("  max_points: 100000");
+  ASSERT_NE(at, std::string::npos);
+  text.replace(at, 20, "  max_points: 12000");
+  const std::string path = test::write_file(dir / "peak.yaml", text);
+  const CliRun run = run_mfp("adapt " + path + " -o " + (dir / "out").string() + " --baseline", dir);
+  ASSERT_EQ(run.code, 0) << run.err;
+  const auto rows = csv_rows(dir / "out" / "convergence.csv");
+  ASSERT_GE(rows.size(), 6u) << run.out;
+  std::vector<std::pair<double, double>> last4;
+  for (std::size_t k = rows.size() - 4; k < rows.size(); ++k) {
+    last4.emplace_back(std::stod(rows[k][1]), std::stod(rows[k][2]));
+    const double effectivity = std::stod(rows[k][5]);
+    EXPECT_GE(effectivity, 0.5) << "level " << k;
+    EXPECT_LE(effectivity, 2.0) << "level " << k;
+  }
+  EXPECT_GE(-io::loglog_slope(last4, 4), 0.9) << run.out;
+  const auto uniform = csv_rows(dir / "out" / "uniform" / "convergence.csv");
+  ASSERT_GE(uniform.size(), 3u);
+  const double u_points = std::stod(uniform.back()[1]), u_err = std::stod(uniform.back()[2]);
+  std::size_t k = 0;
+  while (k < rows.size() && std::stod(rows[k][2]) > u_err) ++k;
+  ASSERT_LT(k, rows.size());
+  EXPECT_LT(3.0 * std::stod(rows[k][1]), u_points);
+  // The high face, a fold away from the peak, keeps about its first level's nodes.
+  const auto cloud = csv_rows(dir / "out" / io::level_folder(static_cast<int>(rows.size()) - 1) / "cloud.csv");
+  std::size_t high = 0;
+  for (const auto& row : cloud) high += row.back() == "high";
+  EXPECT_LT(high * 100, cloud.size()) << high << " of " << cloud.size();
+  EXPECT_GT(high, 5u);
+}
+
 TEST(CliAdapt, OnASurfaceModelTheErrorFallsAndTheRunResumes) {
   const auto dir = test::temp_dir("cli-adapt-surface");
   // The shipped case with its defaults but a point budget of 30000 (the CI's time; the full

@@ -46,6 +46,9 @@ class StencilBuilder {
   // zero elsewhere), and a vector of node i's tangent basis in space.
   core::Vec2 conormal(int i) const;
   core::Vec3 in_space(int i, const core::Vec2& v) const;
+  // Surface clouds: whether node j is unfolded into node i's frame, across a fold between
+  // their patches (docs/surfaces.md, "Folds"); false on a flat domain.
+  bool across_fold(int i, int j) const;
   // The matrix taking vectors of node j's frame to node i's: T_i^T T_j on a surface (T the
   // tangent bases), the identity on a flat domain.
   Eigen::Matrix2d to_frame_of(int i, int j) const;
