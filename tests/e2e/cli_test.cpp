@@ -812,6 +812,34 @@ TEST(CliAdapt, SmallAdaptiveRunWritesLevelsAndAFallingConvergenceTable) {
 // The adaptive loop on a surface model (docs/surfaces.md): a peak on the sphere of two
 // patches, its metrics fitted in the tangent planes and written in space (background.csv of
 // 3D tensors), the levels regenerated on the model; a cut run resumes to the same clouds.
+// Issue 16's measures of an adaptive surface run with a baseline in `out`: the effectivity
+// within [0.5, 2] and a rate of at least 0.9 on the last four levels, and the uniform run's
+// last error reached with less than a third of its points. Returns convergence.csv's rows.
+std::vector<std::vector<std::string>> expect_adaptive_surface_measures(const std::filesystem::path& out, const std::string& log) {
+  const auto rows = csv_rows(out / "convergence.csv");
+  EXPECT_GE(rows.size(), 6u) << log;
+  if (rows.size() < 6) return rows;
+  std::vector<std::pair<double, double>> last4;
+  for (std::size_t k = rows.size() - 4; k < rows.size(); ++k) {
+    last4.emplace_back(std::stod(rows[k][1]), std::stod(rows[k][2]));
+    const double effectivity = std::stod(rows[k][5]);
+    EXPECT_GE(effectivity, 0.5) << "level " << k;
+    EXPECT_LE(effectivity, 2.0) << "level " << k;
+  }
+  EXPECT_GE(-io::loglog_slope(last4, 4), 0.9) << log;
+  const auto uniform = csv_rows(out / "uniform" / "convergence.csv");
+  EXPECT_GE(uniform.size(), 3u);
+  if (uniform.empty()) return rows;
+  const double u_points = std::stod(uniform.back()[1]), u_err = std::stod(uniform.back()[2]);
+  std::size_t k = 0;
+  while (k < rows.size() && std::stod(rows[k][2]) > u_err) ++k;
+  EXPECT_LT(k, rows.size());
+  if (k < rows.size()) {
+    EXPECT_LT(3.0 * std::stod(rows[k][1]), u_points);
+  }
+  return rows;
+}
+
 // Across folds (cases/surfaces/folded-peak.yaml with a budget of 12000 points): the loop
 // refines the peak that straddles the lower fold and leaves the far face alone (the geometry
 // bound took a fold for curvature and refined both folds without end), with the rate, the
@@ -825,23 +853,8 @@ TEST(CliAdapt, AcrossFoldsTheLoopRefinesThePeakAndNotTheFolds) {
   const std::string path = test::write_file(dir / "peak.yaml", text);
   const CliRun run = run_mfp("adapt " + path + " -o " + (dir / "out").string() + " --baseline", dir);
   ASSERT_EQ(run.code, 0) << run.err;
-  const auto rows = csv_rows(dir / "out" / "convergence.csv");
-  ASSERT_GE(rows.size(), 6u) << run.out;
-  std::vector<std::pair<double, double>> last4;
-  for (std::size_t k = rows.size() - 4; k < rows.size(); ++k) {
-    last4.emplace_back(std::stod(rows[k][1]), std::stod(rows[k][2]));
-    const double effectivity = std::stod(rows[k][5]);
-    EXPECT_GE(effectivity, 0.5) << "level " << k;
-    EXPECT_LE(effectivity, 2.0) << "level " << k;
-  }
-  EXPECT_GE(-io::loglog_slope(last4, 4), 0.9) << run.out;
-  const auto uniform = csv_rows(dir / "out" / "uniform" / "convergence.csv");
-  ASSERT_GE(uniform.size(), 3u);
-  const double u_points = std::stod(uniform.back()[1]), u_err = std::stod(uniform.back()[2]);
-  std::size_t k = 0;
-  while (k < rows.size() && std::stod(rows[k][2]) > u_err) ++k;
-  ASSERT_LT(k, rows.size());
-  EXPECT_LT(3.0 * std::stod(rows[k][1]), u_points);
+  const auto rows = expect_adaptive_surface_measures(dir / "out", run.out);
+  ASSERT_GE(rows.size(), 6u);
   // The high face, a fold away from the peak, keeps about its first level's nodes.
   const auto cloud = csv_rows(dir / "out" / io::level_folder(static_cast<int>(rows.size()) - 1) / "cloud.csv");
   std::size_t high = 0;
@@ -862,25 +875,8 @@ TEST(CliAdapt, OnASurfaceModelTheErrorFallsAndTheRunResumes) {
   const std::string path = test::write_file(dir / "peak.yaml", text);
   const CliRun full = run_mfp("adapt " + path + " -o " + (dir / "full").string() + " --baseline", dir);
   ASSERT_EQ(full.code, 0) << full.err;
-  const auto rows = csv_rows(dir / "full" / "convergence.csv");
-  ASSERT_GE(rows.size(), 6u) << full.out;
-  std::vector<std::pair<double, double>> last4;
-  for (std::size_t k = rows.size() - 4; k < rows.size(); ++k) {
-    last4.emplace_back(std::stod(rows[k][1]), std::stod(rows[k][2]));
-    const double effectivity = std::stod(rows[k][5]);
-    EXPECT_GE(effectivity, 0.5) << "level " << k;
-    EXPECT_LE(effectivity, 2.0) << "level " << k;
-  }
-  EXPECT_GE(-io::loglog_slope(last4, 4), 0.9) << full.out;
-  // Fewer points than the uniform run at equal error, by 3x at least: the last uniform level's
-  // error is reached with less than a third of its points.
-  const auto uniform = csv_rows(dir / "full" / "uniform" / "convergence.csv");
-  ASSERT_GE(uniform.size(), 4u);
-  const double u_points = std::stod(uniform.back()[1]), u_err = std::stod(uniform.back()[2]);
-  std::size_t k = 0;
-  while (k < rows.size() && std::stod(rows[k][2]) > u_err) ++k;
-  ASSERT_LT(k, rows.size());
-  EXPECT_LT(3.0 * std::stod(rows[k][1]), u_points);
+  const auto rows = expect_adaptive_surface_measures(dir / "full", full.out);
+  ASSERT_GE(rows.size(), 6u);
   EXPECT_EQ(slurp(dir / "full" / "level-02" / "background.csv").rfind("x,y,z,m11,m12,m13,m22,m23,m33\n", 0), 0u);
   // A run cut during its level 4 resumes to the same clouds (from level 3's background.csv).
   std::filesystem::create_directories(dir / "cut");
