@@ -34,9 +34,9 @@ using SpaceTree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adapt
 // A node of another patch is projected onto the centre's tangent plane, as the nodes of the
 // centre's own patch are, where the patches meet smoothly: across a model edge a smooth
 // surface turns little over a stencil. Where they meet at a fold (the generator records the
-// other patch's normal at the fold's nodes, PointCloud::fold_normal) it is unfolded instead:
-// rotated about the line where the two tangent planes meet into the centre's plane, beyond
-// that line. For plane faces this is the isometry that flattens the fold, so the flat rows in
+// other patch and its normal at the fold's nodes, PointCloud::fold_patch, fold_normal) it is
+// unfolded instead: rotated about the fold's line into the centre's plane, beyond that line
+// (unfolding() below). For plane faces this is the isometry that flattens the fold, so the flat rows in
 // the plane are the surface's across the fold too; projecting would foreshorten the other
 // face by the cosine of the fold's angle, which no refinement removes. A node of another
 // patch whose normal turns more than about 25 degrees and that is not across a known fold is
