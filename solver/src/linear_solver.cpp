@@ -91,10 +91,13 @@ class EigenIterativeSolver final : public LinearSolver {
 
 }  // namespace
 
-std::unique_ptr<LinearSolver> make_linear_solver(const SolverOptions& options, std::size_t unknowns, int processes) {
+std::unique_ptr<LinearSolver> make_linear_solver(const SolverOptions& options, std::size_t unknowns, int processes, bool bordered) {
   LinearSolverKind kind = options.linear_solver;
   if (kind == LinearSolverKind::Auto) {
-    if (unknowns <= options.direct_limit) kind = LinearSolverKind::Direct;
+    // A bordered system (a closed surface's mean row and multiplier, one dense row and column)
+    // is solved directly at any size: BoomerAMG does not converge on it (sphere.yaml at 5100
+    // nodes: 5000 iterations, residual 1.0), and the direct solvers order the dense row last.
+    if (unknowns <= options.direct_limit || bordered) kind = LinearSolverKind::Direct;
     else kind = kPetscBuilt ? LinearSolverKind::Petsc : LinearSolverKind::Iterative;
   }
   MFP_CHECK(processes == 1 || kind != LinearSolverKind::Iterative, "Eigen's iterative solver runs in one process only");

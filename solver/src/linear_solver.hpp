@@ -43,7 +43,7 @@ class LinearSolver {
 // processes (docs/solver.md, "Linear solvers"). A choice this build or run cannot make
 // (petsc without PETSc, iterative across processes) is refused by the case reader and the
 // command line before; here it is an internal error.
-std::unique_ptr<LinearSolver> make_linear_solver(const SolverOptions& options, std::size_t unknowns, int processes);
+std::unique_ptr<LinearSolver> make_linear_solver(const SolverOptions& options, std::size_t unknowns, int processes, bool bordered = false);
 
 // PETSc's solver (petsc_solver.cpp); null when mfp is built without PETSc.
 std::unique_ptr<LinearSolver> make_petsc_solver(bool direct);

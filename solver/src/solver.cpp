@@ -888,8 +888,9 @@ bool solve_system(const core::PointCloud& cloud, const Problem& problem, const S
     s.collocation_rows = static_cast<std::size_t>(sys.ls->B.rows());
     return true;
   }
+  const bool bordered = sys.data.mean_fixed;
   if (!keep_data) sys.data = NodeData();
-  linear = detail::make_linear_solver(options, static_cast<std::size_t>(sys.n_unknowns), sys.part.size);
+  linear = detail::make_linear_solver(options, static_cast<std::size_t>(sys.n_unknowns), sys.part.size, bordered);
   if (!linear->factorize(sys.A, sys.part, options, s)) return false;  // PETSc's releases sys.A
   return linear->solve(sys.rhs, x, s);
 }

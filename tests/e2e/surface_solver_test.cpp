@@ -326,5 +326,17 @@ TEST(SurfaceSolver, AClosedSurfaceTakesTheMeanOfTheExactSolution) {
   EXPECT_LT(a.errors.max_abs, 0.05);
 }
 
+// Above direct_limit `auto` still solves a closed surface's bordered system directly
+// (BoomerAMG does not converge on its dense mean row): the same solution.
+TEST(SurfaceSolver, AClosedSurfaceAboveTheDirectLimitIsSolvedDirectly) {
+  const std::string text = replaced(slurp(test::source_path("cases/surfaces/sphere.yaml")), "h: 0.1", "h: 0.2");
+  const SurfaceRun a = run_surface(text);
+  const SurfaceRun b = run_surface(replaced(text, "problem:", "solver:\n  direct_limit: 100\nproblem:"));
+  EXPECT_TRUE(b.s.summary.converged);
+  EXPECT_NE(b.s.summary.linear_solver.find("direct"), std::string::npos) << b.s.summary.linear_solver;
+  ASSERT_EQ(a.s.u.size(), b.s.u.size());
+  for (std::size_t i = 0; i < a.s.u.size(); ++i) EXPECT_EQ(a.s.u[i], b.s.u[i]);
+}
+
 }  // namespace
 }  // namespace mfp

@@ -15,7 +15,8 @@ enum class Basis { Quadratic, Cubic, Quartic };
 constexpr int basis_degree(Basis b) { return b == Basis::Quadratic ? 2 : b == Basis::Cubic ? 3 : 4; }
 constexpr int basis_size(Basis b) { return (basis_degree(b) + 1) * (basis_degree(b) + 2) / 2; }
 constexpr const char* basis_name(Basis b) { return b == Basis::Quadratic ? "quadratic" : b == Basis::Cubic ? "cubic" : "quartic"; }
-// Auto: Direct up to direct_limit unknowns, then Petsc (Iterative when built without PETSc).
+// Auto: Direct up to direct_limit unknowns, then Petsc (Iterative when built without PETSc);
+// Direct at any size for a closed surface's bordered system (its mean row).
 // Direct: UMFPACK (in one process; across processes PETSc's LU through MUMPS). Iterative:
 // Eigen's BiCGSTAB + ILUT, one process only. Petsc: a PETSc Krylov solver, by default
 // BiCGSTAB preconditioned by hypre's BoomerAMG, configured further by petsc_options and
