@@ -840,17 +840,22 @@ std::vector<std::vector<std::string>> expect_adaptive_surface_measures(const std
   return rows;
 }
 
+// A shipped case file's text with its `max_points: 100000` replaced by a smaller budget.
+std::string with_point_budget(const std::string& case_file, const std::string& budget) {
+  std::string text = slurp(test::source_path(case_file));
+  const auto at = text.find("  max_points: 100000");
+  EXPECT_NE(at, std::string::npos) << case_file;
+  if (at != std::string::npos) text.replace(at, 20, "  max_points: " + budget);
+  return text;
+}
+
 // Across folds (cases/surfaces/folded-peak.yaml with a budget of 12000 points): the loop
 // refines the peak that straddles the lower fold and leaves the far face alone (the geometry
 // bound took a fold for curvature and refined both folds without end), with the rate, the
 // effectivity and the 3x of issue 16 on its last four levels.
 TEST(CliAdapt, AcrossFoldsTheLoopRefinesThePeakAndNotTheFolds) {
   const auto dir = test::temp_dir("cli-adapt-fold");
-  std::string text = slurp(test::source_path("cases/surfaces/folded-peak.yaml"));
-  const auto at = text.find("  max_points: 100000");
-  ASSERT_NE(at, std::string::npos);
-  text.replace(at, 20, "  max_points: 12000");
-  const std::string path = test::write_file(dir / "peak.yaml", text);
+  const std::string path = test::write_file(dir / "peak.yaml", with_point_budget("cases/surfaces/folded-peak.yaml", "12000"));
   const CliRun run = run_mfp("adapt " + path + " -o " + (dir / "out").string() + " --baseline", dir);
   ASSERT_EQ(run.code, 0) << run.err;
   const auto rows = expect_adaptive_surface_measures(dir / "out", run.out);
@@ -868,11 +873,7 @@ TEST(CliAdapt, OnASurfaceModelTheErrorFallsAndTheRunResumes) {
   // The shipped case with its defaults but a point budget of 30000 (the CI's time; the full
   // case is docs/surfaces.md's table): rate, effectivity and the uniform run at equal points
   // (issue 16's measures) on its last four levels.
-  std::string text = slurp(test::source_path("cases/surfaces/sphere-peak.yaml"));
-  const auto at = text.find("  max_points: 100000");
-  ASSERT_NE(at, std::string::npos);
-  text.replace(at, 20, "  max_points: 30000");
-  const std::string path = test::write_file(dir / "peak.yaml", text);
+  const std::string path = test::write_file(dir / "peak.yaml", with_point_budget("cases/surfaces/sphere-peak.yaml", "30000"));
   const CliRun full = run_mfp("adapt " + path + " -o " + (dir / "full").string() + " --baseline", dir);
   ASSERT_EQ(full.code, 0) << full.err;
   const auto rows = expect_adaptive_surface_measures(dir / "full", full.out);
