@@ -7,6 +7,7 @@
 #include "mfp/core/segment_index.hpp"
 #include "mfp/generator/boundary.hpp"
 #include "mfp/generator/generator.hpp"
+#include "temp_dir.hpp"
 
 #include <unistd.h>
 #include <cmath>
@@ -20,19 +21,6 @@
 namespace mfp::test {
 
 inline std::string source_path(const std::string& rel) { return std::string(MFP_SOURCE_DIR) + "/" + rel; }
-
-// A fresh temporary folder for one test.
-inline std::filesystem::path temp_dir(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / ("mfp-test-" + name + "-" + std::to_string(::getpid()));
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
-  return dir;
-}
-
-inline std::string write_file(const std::filesystem::path& path, const std::string& text) {
-  std::ofstream(path) << text;
-  return path.string();
-}
 
 // Interior nodes outside the exact domain.
 inline std::size_t count_outside(const core::PointCloud& c, const generator::Domain& d) {

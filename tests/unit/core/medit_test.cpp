@@ -5,8 +5,9 @@
 #include "mfp/core/error.hpp"
 #include "mfp/core/metric_field.hpp"
 
+#include "temp_dir.hpp"
+
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
@@ -15,18 +16,8 @@
 namespace mfp::core {
 namespace {
 
-// A fresh folder of this process (core's tests do not link the generator's test support).
-std::filesystem::path temp_dir(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / ("mfp-test-" + name + "-" + std::to_string(::getpid()));
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
-  return dir;
-}
-
-std::string write_file(const std::filesystem::path& path, const std::string& text) {
-  std::ofstream(path) << text;
-  return path.string();
-}
+using mfp::test::temp_dir;
+using mfp::test::write_file;
 
 // The unit square as two triangles, the metric isotropic with h = 0.1 at x = 0 and 0.4 at x = 1.
 const char* kSquareMesh =
