@@ -194,6 +194,7 @@ AdaptResult run_adaptive(const AdaptInputs& in, const std::function<void(const L
   higher.basis = o.estimate_operator_basis();
   higher.stencil_size = std::max(higher.stencil_size, o.estimate_operator_stencil());
   higher.weight_width = 0.3;
+  higher.area_weights = o.estimate_area_weights;
   const bool exact_known = on_surface ? static_cast<bool>(in.problem.surface.exact) : static_cast<bool>(in.problem.exact);
   auto phase = [&](int level, const char* name) {
     if (in.on_phase) in.on_phase(level, name);

@@ -72,7 +72,8 @@ double condition_of(const Small& r, const Small& r_inverse) {
 
 }  // namespace
 
-WlsFit wls_fit(const std::vector<core::Vec2>& points, const core::Metric2& metric, int m, double width, double enough) {
+WlsFit wls_fit(const std::vector<core::Vec2>& points, const core::Metric2& metric, int m, double width, double enough,
+               const std::vector<double>* node_weights) {
   const int n = static_cast<int>(points.size());
   const Eigen::Matrix2d L = metric.sqrt().matrix();
   WlsFit out;
@@ -98,7 +99,8 @@ WlsFit wls_fit(const std::vector<core::Vec2>& points, const core::Metric2& metri
     double* bj = q.data() + row_of(j);
     const double x = bj[0], y = bj[1];
     const double d = std::sqrt(x * x + y * y);
-    const double w = (std::exp(-(d / c) * (d / c)) - tail) / (1.0 - tail);
+    double w = (std::exp(-(d / c) * (d / c)) - tail) / (1.0 - tail);
+    if (node_weights) w *= (*node_weights)[static_cast<std::size_t>(j)];
     sqrt_w[j] = std::sqrt(w);
     const double row[15] = {1.0,          x,         y,         x * x,         x * y,         y * y,         x * x * x,
                             x * x * y,    x * y * y, y * y * y, x * x * x * x, x * x * x * y, x * x * y * y, x * y * y * y,
@@ -158,9 +160,10 @@ WlsFit wls_fit(const std::vector<core::Vec2>& points, const core::Metric2& metri
   return out;
 }
 
-ShapeWeights wls_weights(const std::vector<core::Vec2>& points, const core::Metric2& metric, int m, double width, double enough) {
+ShapeWeights wls_weights(const std::vector<core::Vec2>& points, const core::Metric2& metric, int m, double width, double enough,
+                         const std::vector<double>* node_weights) {
   const int n = static_cast<int>(points.size());
-  const WlsFit fit = wls_fit(points, metric, m, width, enough);
+  const WlsFit fit = wls_fit(points, metric, m, width, enough, node_weights);
   ShapeWeights out;
   out.condition = fit.condition;
   out.condition_bounded = fit.condition_bounded;

@@ -631,6 +631,7 @@ class Assembly {
         std::vector<Vec2> pts;
         pts.reserve(stencils[i].size());
         for (int j : stencils[i]) pts.push_back(in_frame(i, j));
+        const std::vector<double> areas = area_weights_of(i);
         // Of the weight widths whose -Laplace centre is positive, the one with the smallest
         // bound of the Taylor remainder, sum_j |w_j| |xi_j|^p (the first term the basis does
         // not reproduce: p = 3 quadratic, 4 cubic, 5 quartic).
@@ -651,7 +652,7 @@ class Assembly {
         for (double width : widths) {
           // Only whether the condition is below max_condition matters here; the exact value
           // is found afterwards where it can be the largest (exact_max_condition).
-          ShapeWeights w = wls_weights(pts, metric, m, width, options.max_condition);
+          ShapeWeights w = wls_weights(pts, metric, m, width, options.max_condition, areas.empty() ? nullptr : &areas);
           if (!w.full_rank || w.condition > options.max_condition) break;  // enlarge instead
           const double centre = laplace_centre(w);
           if (centre > 0.0) {
@@ -693,6 +694,18 @@ class Assembly {
     }
   }
 
+  // With SolverOptions::area_weights, on a row without convection: each stencil node's area
+  // over the centre's, det(M_j)^(-1/2) / det(M_i)^(-1/2) (a ghost counts as the centre), the
+  // factors of its weight in the fit; else none.
+  std::vector<double> area_weights_of(int i) const {
+    if (!options.area_weights || d.ax[i] != 0.0 || d.ay[i] != 0.0) return {};
+    const double centre = 1.0 / std::sqrt(builder->metric(i).det());
+    std::vector<double> out;
+    out.reserve(stencils[i].size());
+    for (int j : stencils[i]) out.push_back(j < n_nodes ? 1.0 / std::sqrt(builder->metric(j).det()) / centre : 1.0);
+    return out;
+  }
+
   // The metric of a node's fits in attempt frame 0 (its own) or 1 (the isotropic metric of
   // its actual spacing, the distance to its 6th nearest node); none when that is zero.
   std::optional<core::Metric2> frame_metric(int i, int frame) const {
@@ -722,7 +735,10 @@ class Assembly {
       if (bound <= largest) break;
       std::vector<Vec2> pts;
       for (int j : stencils[i]) pts.push_back(in_frame(i, j));
-      largest = std::max(largest, wls_fit(pts, *frame_metric(i, chosen_fit[i].first), m, chosen_fit[i].second).condition);
+      const std::vector<double> areas = area_weights_of(i);
+      largest = std::max(
+          largest,
+          wls_fit(pts, *frame_metric(i, chosen_fit[i].first), m, chosen_fit[i].second, 0.0, areas.empty() ? nullptr : &areas).condition);
     }
     return largest;
   }

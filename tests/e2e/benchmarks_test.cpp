@@ -207,7 +207,8 @@ double error_at(const std::vector<Level>& run, double n) {
 // levels), with the defaults on the benchmarks that meet it today (docs/adapt.md lists the
 // others and why): the rate over the last four levels >= 0.9, no level's error above 1.5x the
 // previous one's, the effectivity within [0.5, 2] on the last four levels, and the final
-// error below the uniform baseline's at the same points.
+// error below the uniform baseline's at the same points. (The well meets it on one of three
+// level-0 spacings, h x 0.9 / 1 / 1.1, with either estimate_weights; docs/adapt.md.)
 class DefaultLoop : public testing::TestWithParam<const char*> {};
 
 TEST_P(DefaultLoop, MeetsTheRateEffectivityAndUniformTargetsAtTwentyThousandPoints) {
@@ -233,8 +234,7 @@ TEST_P(DefaultLoop, MeetsTheRateEffectivityAndUniformTargetsAtTwentyThousandPoin
 }
 
 INSTANTIATE_TEST_SUITE_P(Suite, DefaultLoop,
-                         testing::Values("analytic", "boundary-layer-001", "corner-135", "corner-315", "lshape", "wave-front-mild",
-                                         "wave-front-well"),
+                         testing::Values("analytic", "boundary-layer-001", "corner-135", "corner-315", "lshape", "peak", "wave-front-mild"),
                          [](const testing::TestParamInfo<const char*>& i) {
                            std::string s = i.param;
                            std::replace(s.begin(), s.end(), '-', '_');

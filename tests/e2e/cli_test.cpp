@@ -585,6 +585,8 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"estimate-stencil-too-small-for-quartic",
                 solve_case(kGoodProblem, "adapt: {estimate_basis: quartic, estimate_stencil: 16}\n"), 15, "adapt.estimate_stencil",
                 "must be in [17, 60] for the quartic estimate"},
+        BadCase{"estimate-weights-unknown", solve_case(kGoodProblem, "adapt: {estimate_weights: heavy}\n"), 15, "adapt.estimate_weights",
+                "unknown estimate_weights 'heavy'; one of area, plain"},
         BadCase{"estimate-stencil-too-large", solve_case(kGoodProblem, "adapt: {estimate_stencil: 61}\n"), 15, "adapt.estimate_stencil",
                 "must be in [17, 60] for the quartic estimate"},
         BadCase{"gradation-below-one", solve_case(kGoodProblem, "adapt: {gradation: 0.9}\n"), 15, "adapt.gradation", "must be >= 1"},

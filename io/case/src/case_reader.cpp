@@ -469,10 +469,11 @@ class CaseReader {
   }
 
   void read_adapt(const YAML::Node& g) {
-    yaml_.expect_map(g, "adapt", {"levels",       "target_error",   "max_points",       "estimator", "norm",           "lp",
-                                  "metric_order", "estimate_basis", "estimate_stencil", "h_min",     "h_max",          "max_anisotropy",
-                                  "gradation",    "mode",           "anisotropic",      "size",      "max_refinement", "growth",
-                                  "coupling",     "time_limit",     "baseline"});
+    yaml_.expect_map(g, "adapt", {"levels",      "target_error", "max_points",     "estimator",        "norm",
+                                  "lp",          "metric_order", "estimate_basis", "estimate_stencil", "estimate_weights",
+                                  "h_min",       "h_max",        "max_anisotropy", "gradation",        "mode",
+                                  "anisotropic", "size",         "max_refinement", "growth",           "coupling",
+                                  "time_limit",  "baseline"});
     note(g, "adapt");
     case_.has_adapt = true;
     adapt::AdaptOptions& o = case_.adapt;
@@ -502,6 +503,7 @@ class CaseReader {
     if (g["estimate_basis"])
       o.estimate_basis = pick("estimate_basis", {"cubic", "quartic"}) == 0 ? solver::Basis::Cubic : solver::Basis::Quartic;
     if (g["estimate_stencil"]) o.estimate_stencil = yaml_.small_integer(g["estimate_stencil"], "adapt.estimate_stencil");
+    if (g["estimate_weights"]) o.estimate_area_weights = pick("estimate_weights", {"area", "plain"}) == 0;
     if (g["max_points"]) {
       const long long v = yaml_.integer(g["max_points"], "adapt.max_points");
       if (v < 1) yaml_.fail(g["max_points"], "adapt.max_points", "max_points must be >= 1");

@@ -86,6 +86,33 @@ TEST(ShapeFunctions, CubicBasisReproducesCubicsOnStretchedClouds) { check(3, 10,
 TEST(ShapeFunctions, QuarticBasisReproducesQuartics) { check(4, 15, 0.05, 0.05, 30, 6); }
 TEST(ShapeFunctions, QuarticBasisReproducesQuarticsOnStretchedClouds) { check(4, 15, 0.05, 0.0025, 50, 7); }
 
+// Node weights (the estimate's areas, SolverOptions::area_weights) keep the fit exact on its
+// basis; all ones give the plain fit.
+TEST(ShapeFunctions, NodeWeightsKeepTheQuarticFitExactAndOnesChangeNothing) {
+  std::mt19937 rng(8);
+  std::uniform_real_distribution<double> u(-1.0, 1.0), pos(0.2, 5.0);
+  for (int trial = 0; trial < 30; ++trial) {
+    const Vec2 x0(u(rng), u(rng));
+    const auto pts = cloud(rng, x0, 50, 0.05, 0.05, 0.0);
+    std::vector<double> areas(pts.size()), ones(pts.size(), 1.0);
+    for (double& a : areas) a = pos(rng);
+    const Metric2 m = Metric2::from_spacing(0.05, 0.05, 0.0);
+    const ShapeWeights w = wls_weights(pts, m, 15, 0.3, 0.0, &areas);
+    const ShapeWeights plain = wls_weights(pts, m, 15, 0.3), unit = wls_weights(pts, m, 15, 0.3, 0.0, &ones);
+    ASSERT_TRUE(w.full_rank && plain.full_rank && unit.full_rank);
+    EXPECT_EQ(unit.weights, plain.weights);
+    EXPECT_GT((w.weights - plain.weights).norm(), 1e-6 * plain.weights.norm());
+    Poly p{};
+    for (double& c : p.c) c = u(rng);
+    for (int d = 0; d < kDerivatives; ++d) {
+      double approx = 0.0;
+      for (std::size_t j = 0; j < pts.size(); ++j) approx += w.weights(d, static_cast<int>(j)) * p(pts[j]);
+      const double order = d == 0 ? 0 : (d < 3 ? 1 : 2);
+      EXPECT_NEAR(approx, p.d(d, x0), 1e-10 * std::pow(0.05, -order) * (1.0 + std::abs(p(x0)))) << "derivative " << d;
+    }
+  }
+}
+
 // The condition number is the 2-norm one of B = W^(1/2) P (header formula), as a singular
 // value decomposition of B gives it, and the coefficients are B's pseudo-inverse times W^(1/2),
 // on nearly degenerate stencils too (points near a line: conditions from 40 to 3e7).

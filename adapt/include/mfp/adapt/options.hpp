@@ -41,7 +41,10 @@ struct AdaptOptions {
   // Unset: quartic on 50 nodes for isotropic metrics, cubic on 30 for anisotropic ones (large
   // quartic stencils reach across a layer from outside it on stretched clouds).
   std::optional<solver::Basis> estimate_basis;
-  int estimate_stencil = 0;       // in [basis size + 2, 60]; 0: 50 for quartic, 30 for cubic
+  int estimate_stencil = 0;  // in [basis size + 2, 60]; 0: 50 for quartic, 30 for cubic
+  // Its fit weighs each stencil node by its area on rows without convection (weights: area,
+  // the default) or not (plain); docs/adapt.md, "The estimate's weights".
+  bool estimate_area_weights = true;
   double h_min = 0.0;             // smallest spacing (0: 1e-9 x model size)
   double h_max = 0.0;             // largest spacing (0: 0.1 x model size)
   double max_anisotropy = 100.0;  // largest h1 / h2 (>= 1)

@@ -63,6 +63,11 @@ struct SolverOptions {
   // Width of the WLS weight (c / dm, shape_functions.hpp). 0: for each PDE row, the width of
   // 0.15, 0.3 and 0.5 with a positive -Laplace centre and the smallest Taylor-remainder bound.
   double weight_width = 0.0;  // 0 or in (0, 1]
+  // Each stencil node's weight in the fit times its area (det(M_j)^(-1/2)) over the
+  // centre's, on rows without convection: the fit then approximates the continuous weighted
+  // projection however the cloud is graded. The error estimate's operator sets it
+  // (adapt.estimate_weights, docs/adapt.md "The estimate's weights"); the solve does not.
+  bool area_weights = false;
   // Iterative solvers (Eigen's and PETSc's): relative residual and iteration cap.
   double tolerance = 1e-10;
   int max_iterations = 5000;
