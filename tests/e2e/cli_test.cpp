@@ -870,6 +870,19 @@ TEST(CliAdapt, AcrossFoldsTheLoopRefinesThePeakAndNotTheFolds) {
   EXPECT_GT(high, 5u);
 }
 
+// The surface front (cases/surfaces/sphere-front.yaml as shipped, eight levels to 64929
+// points: its first levels do not resolve the front of width 1/50, so no smaller budget has
+// four resolved levels): the rate, the effectivity within [0.5, 2] and the 3x of issue 16
+// on its last four levels (docs/surfaces.md's table).
+TEST(CliAdapt, OnTheSphereTheFrontsLastLevelsMeetTheRateEffectivityAndPointTargets) {
+  const auto dir = test::temp_dir("cli-adapt-front");
+  const CliRun run =
+      run_mfp("adapt " + test::source_path("cases/surfaces/sphere-front.yaml") + " -o " + (dir / "out").string() + " --baseline", dir);
+  ASSERT_EQ(run.code, 0) << run.err;
+  const auto rows = expect_adaptive_surface_measures(dir / "out", run.out);
+  EXPECT_EQ(rows.size(), 8u);
+}
+
 TEST(CliAdapt, OnASurfaceModelTheErrorFallsAndTheRunResumes) {
   const auto dir = test::temp_dir("cli-adapt-surface");
   // The shipped case with its defaults but a point budget of 30000 (the CI's time; the full
