@@ -881,6 +881,16 @@ TEST(CliAdapt, OnTheSphereTheFrontsLastLevelsMeetTheRateEffectivityAndPointTarge
   ASSERT_EQ(run.code, 0) << run.err;
   const auto rows = expect_adaptive_surface_measures(dir / "out", run.out);
   EXPECT_EQ(rows.size(), 8u);
+  // The report and mfp compare as for flat runs: both runs, their rates, the plot.
+  const std::string report = slurp(dir / "out" / "report.html");
+  EXPECT_NE(report.find("adaptive (rate"), std::string::npos);
+  EXPECT_NE(report.find("uniform (rate"), std::string::npos);
+  const CliRun c = run_mfp(
+      "compare " + (dir / "out").string() + " " + (dir / "out" / "uniform").string() + " -o " + (dir / "compare.svg").string(), dir);
+  ASSERT_EQ(c.code, 0) << c.err;
+  EXPECT_NE(c.out.find("rate"), std::string::npos) << c.out;
+  EXPECT_NE(c.out.find(rows.back()[1]), std::string::npos) << c.out;
+  EXPECT_NE(slurp(dir / "compare.svg").find("<polyline"), std::string::npos);
 }
 
 TEST(CliAdapt, OnASurfaceModelTheErrorFallsAndTheRunResumes) {
