@@ -188,8 +188,11 @@ namespace {
 // direction of the fold's line; w_i = e x n_i and w_j = e x n_j, normal to it in the two
 // faces' planes there; vectors map as v -> (v.e) e + k (v.w_j) w_i (the component along n_j
 // dropped), the rotation about the line that puts j's side of it (its own patch's) beyond it
-// in i's plane, opposite i's. A node on a model edge itself takes its side from its patch's
-// nodes (inward).
+// in i's plane, opposite i's. A node on a fold itself takes its side from its patch's nodes
+// (inward): it lies on the line, or off the tangent line of a curved fold by a second-order
+// amount of either sign. Every other node, on a seam or another model edge too, by where it
+// is: the mean of a seam node's neighbours (its patch lies on both sides of the seam) points
+// anywhere, and took a seam node next to a fold for the far side of it.
 struct Fold {
   Vec3 p, e, wi, wj;
   double k = 1.0;
@@ -201,8 +204,8 @@ double side_sign(double v) { return v < 0.0 ? -1.0 : 1.0; }
 
 // The rotation's sense: j's side of the line goes opposite i's.
 void orient(Fold& f, const SurfaceSides& m, const core::PointCloud& c, int i, int j) {
-  const double side_i = m.edge_node[i] ? side_sign(m.inward[i].dot(f.wi)) : side_sign(f.wi.dot(c.xyz[i] - f.p));
-  const double side_j = m.edge_node[j] ? side_sign(m.inward[j].dot(f.wj)) : side_sign(f.wj.dot(c.xyz[j] - f.p));
+  const double side_i = m.fold_node[i] ? side_sign(m.inward[i].dot(f.wi)) : side_sign(f.wi.dot(c.xyz[i] - f.p));
+  const double side_j = m.fold_node[j] ? side_sign(m.inward[j].dot(f.wj)) : side_sign(f.wj.dot(c.xyz[j] - f.p));
   f.k = -side_i * side_j;
 }
 

@@ -163,6 +163,40 @@ TEST(SurfaceSolver, APlateFoldedTwiceIsSecondOrderAcrossItsFolds) {
   expect_second_order(runs, true);
 }
 
+// A curved fold that meets seams (cases/surfaces/curved-fold.yaml: a cylinder and a cone
+// along the circle z = 1 at 45 degrees, u smooth across the fold): second order, no loss
+// next to the fold or the seams.
+TEST(SurfaceSolver, ACurvedFoldAcrossTwoSeamsIsSecondOrder) {
+  expect_second_order(refine("cases/surfaces/curved-fold.yaml", "h: 0.05", {"h: 0.1", "h: 0.05", "h: 0.025", "h: 0.0125"}), true);
+}
+
+// Where a seam meets a fold: with a flux across the fold (u = z x on the cylinder, its C1
+// continuation on the cone; u'' jumps there, so the scheme is first order across the fold,
+// docs/surfaces.md), the error at the seam's end on the fold is that of the rest of the fold.
+// A node on the seam took its side of the fold from its patch's neighbours, which lie on both
+// sides of the seam, and was unfolded onto the wrong side: 0.13 there against 3e-3 elsewhere.
+TEST(SurfaceSolver, WhereASeamMeetsAFoldTheErrorIsThatOfTheRestOfTheFold) {
+  const std::string a = "0.35355339059327373", t = "(sqrt(2) * (z - 1))";
+  std::string text = slurp(test::source_path("cases/surfaces/curved-fold.yaml"));
+  text = replaced(text, text.substr(text.find("  source:"), text.find("  boundary:") - text.find("  source:")),
+                  "  source: \"z < 1 ? z * x : -(2 * " + a + " - (1 + 2 * " + a + " * " + t + ") / (sqrt(2) * (2 - z)) - (1 + " + t +
+                      " + " + a + " * " + t + "^2) / (2 - z)^2) * x / (2 - z)\"\n  exact: \"z < 1 ? z * x : (1 + " + t + " + " + a + " * " +
+                      t + "^2) * x / (2 - z)\"\n");
+  for (const char* h : {"h: 0.05", "h: 0.025"}) {
+    const SurfaceRun r = run_surface(replaced(text, "h: 0.05", h));
+    const core::PointCloud& cloud = r.g.result.cloud;
+    double junction = 0.0, fold = 0.0;
+    for (std::size_t i = 0; i < cloud.size(); ++i) {
+      const core::Vec3& x = cloud.xyz[i];
+      const double err = std::abs(r.s.u[i] - r.exact[i]);
+      if ((x - core::Vec3(1, 0, 1)).norm() < 0.15) junction = std::max(junction, err);
+      if (std::abs(x.z() - 1.0) < 0.1 && x.x() < 0.0) fold = std::max(fold, err);
+    }
+    ASSERT_GT(fold, 0.0);
+    EXPECT_LE(junction, 1.5 * fold) << h << ": " << junction << " at the seam's end, " << fold << " on the fold's far side";
+  }
+}
+
 // The unfolding itself, on a plate folded at a right angle along x = 1 (the floor z = 0,
 // the wall x = 1): the generator marks exactly the fold's nodes; a stencil's node across the
 // fold sits where the flattened plate has it (at arc length 1 + z along x), and the frames'
