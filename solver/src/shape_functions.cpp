@@ -73,7 +73,7 @@ double condition_of(const Small& r, const Small& r_inverse) {
 }  // namespace
 
 WlsFit wls_fit(const std::vector<core::Vec2>& points, const core::Metric2& metric, int m, double width, double enough,
-               const std::vector<double>* node_weights) {
+               const std::vector<double>& node_weights) {
   const int n = static_cast<int>(points.size());
   const Eigen::Matrix2d L = metric.sqrt().matrix();
   WlsFit out;
@@ -100,7 +100,7 @@ WlsFit wls_fit(const std::vector<core::Vec2>& points, const core::Metric2& metri
     const double x = bj[0], y = bj[1];
     const double d = std::sqrt(x * x + y * y);
     double w = (std::exp(-(d / c) * (d / c)) - tail) / (1.0 - tail);
-    if (node_weights) w *= (*node_weights)[static_cast<std::size_t>(j)];
+    if (!node_weights.empty()) w *= node_weights[static_cast<std::size_t>(j)];
     sqrt_w[j] = std::sqrt(w);
     const double row[15] = {1.0,          x,         y,         x * x,         x * y,         y * y,         x * x * x,
                             x * x * y,    x * y * y, y * y * y, x * x * x * x, x * x * x * y, x * x * y * y, x * y * y * y,
@@ -161,7 +161,7 @@ WlsFit wls_fit(const std::vector<core::Vec2>& points, const core::Metric2& metri
 }
 
 ShapeWeights wls_weights(const std::vector<core::Vec2>& points, const core::Metric2& metric, int m, double width, double enough,
-                         const std::vector<double>* node_weights) {
+                         const std::vector<double>& node_weights) {
   const int n = static_cast<int>(points.size());
   const WlsFit fit = wls_fit(points, metric, m, width, enough, node_weights);
   ShapeWeights out;

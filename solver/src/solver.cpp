@@ -652,7 +652,7 @@ class Assembly {
         for (double width : widths) {
           // Only whether the condition is below max_condition matters here; the exact value
           // is found afterwards where it can be the largest (exact_max_condition).
-          ShapeWeights w = wls_weights(pts, metric, m, width, options.max_condition, areas.empty() ? nullptr : &areas);
+          ShapeWeights w = wls_weights(pts, metric, m, width, options.max_condition, areas);
           if (!w.full_rank || w.condition > options.max_condition) break;  // enlarge instead
           const double centre = laplace_centre(w);
           if (centre > 0.0) {
@@ -735,10 +735,8 @@ class Assembly {
       if (bound <= largest) break;
       std::vector<Vec2> pts;
       for (int j : stencils[i]) pts.push_back(in_frame(i, j));
-      const std::vector<double> areas = area_weights_of(i);
-      largest = std::max(
-          largest,
-          wls_fit(pts, *frame_metric(i, chosen_fit[i].first), m, chosen_fit[i].second, 0.0, areas.empty() ? nullptr : &areas).condition);
+      largest = std::max(largest,
+                         wls_fit(pts, *frame_metric(i, chosen_fit[i].first), m, chosen_fit[i].second, 0.0, area_weights_of(i)).condition);
     }
     return largest;
   }

@@ -350,8 +350,9 @@ StencilBuilder::StencilBuilder(const core::PointCloud& cloud)
     m.fold_tree = std::make_unique<SpaceTree>(3, *m.fold_adaptor, nanoflann::KDTreeSingleIndexAdaptorParams(10));
     m.fold_tree->buildIndex();
   }
-  // The nodes on model edges inside the surface, and the side of the edge their patch is on:
-  // the mean offset of the nearest nodes of the same patch off the edges.
+  // The nodes on model edges inside the surface and, for those on a fold (the only ones
+  // orient() asks), the side of the fold their patch is on: the mean offset of the nearest
+  // nodes of the same patch off the edges.
   m.edge_node.assign(n, 0);
   m.inward.assign(n, Vec3::Zero());
   std::vector<std::size_t> near(16);
@@ -362,7 +363,7 @@ StencilBuilder::StencilBuilder(const core::PointCloud& cloud)
       if (c >= 0 && cloud.curve_inside[static_cast<std::size_t>(c)]) m.edge_node[i] = 1;
   }
   for (std::size_t i = 0; i < n; ++i) {
-    if (!m.edge_node[i]) continue;
+    if (!m.fold_node[i]) continue;
     const double query[3] = {cloud.xyz[i].x(), cloud.xyz[i].y(), cloud.xyz[i].z()};
     const std::size_t found = m.tree->knnSearch(query, std::min<std::size_t>(16, n), near.data(), dist2.data());
     Vec3 inside = Vec3::Zero();

@@ -714,6 +714,16 @@ TEST(CliSolve, SameResultsOnOneAndTwoThreads) {
 namespace mfp {
 namespace {
 
+// `mfp compare RUN RUN/uniform -o DIR/compare.svg`: a fitted rate, the final level's points
+// (final_points), one plot.
+void expect_compare_reads(const std::filesystem::path& run, const std::string& final_points, const std::filesystem::path& dir) {
+  const CliRun c = run_mfp("compare " + run.string() + " " + (run / "uniform").string() + " -o " + (dir / "compare.svg").string(), dir);
+  ASSERT_EQ(c.code, 0) << c.err;
+  EXPECT_NE(c.out.find("rate"), std::string::npos) << c.out;
+  EXPECT_NE(c.out.find(final_points), std::string::npos) << c.out;
+  EXPECT_NE(slurp(dir / "compare.svg").find("<polyline"), std::string::npos);
+}
+
 TEST(CliAdapt, SmallAdaptiveRunWritesLevelsAndAFallingConvergenceTable) {
   const auto dir = test::temp_dir("cli-adapt");
   const std::string path = test::write_file(dir / "lshape.yaml", small_lshape(4));
@@ -794,12 +804,7 @@ TEST(CliAdapt, SmallAdaptiveRunWritesLevelsAndAFallingConvergenceTable) {
   EXPECT_NE(report.find("alpha_1.1 of interior nodes"), std::string::npos);
 
   // mfp compare reads the tables back: one row per level, a fitted rate, one plot.
-  const CliRun c = run_mfp(
-      "compare " + (dir / "out").string() + " " + (dir / "out" / "uniform").string() + " -o " + (dir / "compare.svg").string(), dir);
-  ASSERT_EQ(c.code, 0) << c.err;
-  EXPECT_NE(c.out.find("rate"), std::string::npos) << c.out;
-  EXPECT_NE(c.out.find(std::to_string(static_cast<long>(points.back()))), std::string::npos) << c.out;
-  EXPECT_NE(slurp(dir / "compare.svg").find("<polyline"), std::string::npos);
+  expect_compare_reads(dir / "out", std::to_string(static_cast<long>(points.back())), dir);
   // -o as a folder, like every other command's: FOLDER/compare.svg.
   const CliRun to_folder =
       run_mfp("compare " + (dir / "out").string() + " " + (dir / "out" / "uniform").string() + " -o " + (dir / "plots").string(), dir);
@@ -851,6 +856,16 @@ std::string with_point_budget(const std::string& case_file, const std::string& b
   return text;
 }
 
+// `mfp adapt CASE -o OUT --baseline`, run in dir, and issue 16's measures on its table (empty
+// when the run failed).
+std::vector<std::vector<std::string>> adapt_with_baseline(const std::string& case_file, const std::filesystem::path& out,
+                                                          const std::filesystem::path& dir) {
+  const CliRun run = run_mfp("adapt " + case_file + " -o " + out.string() + " --baseline", dir);
+  EXPECT_EQ(run.code, 0) << run.err;
+  if (run.code != 0) return {};
+  return expect_adaptive_surface_measures(out, run.out);
+}
+
 // Across folds (cases/surfaces/folded-peak.yaml with a budget of 12000 points): the loop
 // refines the peak that straddles the lower fold and leaves the far face alone (the geometry
 // bound took a fold for curvature and refined both folds without end), with the rate, the
@@ -858,9 +873,7 @@ std::string with_point_budget(const std::string& case_file, const std::string& b
 TEST(CliAdapt, AcrossFoldsTheLoopRefinesThePeakAndNotTheFolds) {
   const auto dir = test::temp_dir("cli-adapt-fold");
   const std::string path = test::write_file(dir / "peak.yaml", with_point_budget("cases/surfaces/folded-peak.yaml", "12000"));
-  const CliRun run = run_mfp("adapt " + path + " -o " + (dir / "out").string() + " --baseline", dir);
-  ASSERT_EQ(run.code, 0) << run.err;
-  const auto rows = expect_adaptive_surface_measures(dir / "out", run.out);
+  const auto rows = adapt_with_baseline(path, dir / "out", dir);
   ASSERT_GE(rows.size(), 6u);
   // The high face, a fold away from the peak, keeps about its first level's nodes.
   const auto cloud = csv_rows(dir / "out" / io::level_folder(static_cast<int>(rows.size()) - 1) / "cloud.csv");
@@ -876,21 +889,13 @@ TEST(CliAdapt, AcrossFoldsTheLoopRefinesThePeakAndNotTheFolds) {
 // on its last four levels (docs/surfaces.md's table).
 TEST(CliAdapt, OnTheSphereTheFrontsLastLevelsMeetTheRateEffectivityAndPointTargets) {
   const auto dir = test::temp_dir("cli-adapt-front");
-  const CliRun run =
-      run_mfp("adapt " + test::source_path("cases/surfaces/sphere-front.yaml") + " -o " + (dir / "out").string() + " --baseline", dir);
-  ASSERT_EQ(run.code, 0) << run.err;
-  const auto rows = expect_adaptive_surface_measures(dir / "out", run.out);
-  EXPECT_EQ(rows.size(), 8u);
+  const auto rows = adapt_with_baseline(test::source_path("cases/surfaces/sphere-front.yaml"), dir / "out", dir);
+  ASSERT_EQ(rows.size(), 8u);
   // The report and mfp compare as for flat runs: both runs, their rates, the plot.
   const std::string report = slurp(dir / "out" / "report.html");
   EXPECT_NE(report.find("adaptive (rate"), std::string::npos);
   EXPECT_NE(report.find("uniform (rate"), std::string::npos);
-  const CliRun c = run_mfp(
-      "compare " + (dir / "out").string() + " " + (dir / "out" / "uniform").string() + " -o " + (dir / "compare.svg").string(), dir);
-  ASSERT_EQ(c.code, 0) << c.err;
-  EXPECT_NE(c.out.find("rate"), std::string::npos) << c.out;
-  EXPECT_NE(c.out.find(rows.back()[1]), std::string::npos) << c.out;
-  EXPECT_NE(slurp(dir / "compare.svg").find("<polyline"), std::string::npos);
+  expect_compare_reads(dir / "out", rows.back()[1], dir);
 }
 
 TEST(CliAdapt, OnASurfaceModelTheErrorFallsAndTheRunResumes) {
@@ -899,9 +904,7 @@ TEST(CliAdapt, OnASurfaceModelTheErrorFallsAndTheRunResumes) {
   // case is docs/surfaces.md's table): rate, effectivity and the uniform run at equal points
   // (issue 16's measures) on its last four levels.
   const std::string path = test::write_file(dir / "peak.yaml", with_point_budget("cases/surfaces/sphere-peak.yaml", "30000"));
-  const CliRun full = run_mfp("adapt " + path + " -o " + (dir / "full").string() + " --baseline", dir);
-  ASSERT_EQ(full.code, 0) << full.err;
-  const auto rows = expect_adaptive_surface_measures(dir / "full", full.out);
+  const auto rows = adapt_with_baseline(path, dir / "full", dir);
   ASSERT_GE(rows.size(), 6u);
   EXPECT_EQ(slurp(dir / "full" / "level-02" / "background.csv").rfind("x,y,z,m11,m12,m13,m22,m23,m33\n", 0), 0u);
   // A run cut during its level 4 resumes to the same clouds (from level 3's background.csv).

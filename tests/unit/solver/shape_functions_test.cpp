@@ -97,8 +97,8 @@ TEST(ShapeFunctions, NodeWeightsKeepTheQuarticFitExactAndOnesChangeNothing) {
     std::vector<double> areas(pts.size()), ones(pts.size(), 1.0);
     for (double& a : areas) a = pos(rng);
     const Metric2 m = Metric2::from_spacing(0.05, 0.05, 0.0);
-    const ShapeWeights w = wls_weights(pts, m, 15, 0.3, 0.0, &areas);
-    const ShapeWeights plain = wls_weights(pts, m, 15, 0.3), unit = wls_weights(pts, m, 15, 0.3, 0.0, &ones);
+    const ShapeWeights w = wls_weights(pts, m, 15, 0.3, 0.0, areas);
+    const ShapeWeights plain = wls_weights(pts, m, 15, 0.3), unit = wls_weights(pts, m, 15, 0.3, 0.0, ones);
     ASSERT_TRUE(w.full_rank && plain.full_rank && unit.full_rank);
     EXPECT_EQ(unit.weights, plain.weights);
     EXPECT_GT((w.weights - plain.weights).norm(), 1e-6 * plain.weights.norm());

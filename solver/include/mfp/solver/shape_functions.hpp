@@ -35,7 +35,7 @@ struct ShapeWeights {
 
 // points[0] is the centre. basis_size is 6 (quadratic) or 10 (cubic). `enough`: WlsFit.
 ShapeWeights wls_weights(const std::vector<core::Vec2>& points, const core::Metric2& metric, int basis_size, double width = 0.15,
-                         double enough = 0.0, const std::vector<double>* node_weights = nullptr);
+                         double enough = 0.0, const std::vector<double>& node_weights = {});
 
 // The fit behind wls_weights, for any basis up to quartic: coefficients(k, j) is the weight
 // of node j in the k-th coefficient of the polynomial in xi = L (x - x0), L = M^(1/2), the
@@ -52,7 +52,8 @@ struct WlsFit {
   bool condition_bounded = false;
   bool full_rank = false;
 };
+// node_weights: factors of the nodes' weights (empty: none).
 WlsFit wls_fit(const std::vector<core::Vec2>& points, const core::Metric2& metric, int basis_size, double width, double enough = 0.0,
-               const std::vector<double>* node_weights = nullptr);
+               const std::vector<double>& node_weights = {});
 
 }  // namespace mfp::solver
