@@ -102,7 +102,7 @@ std::string solve_and_estimate_level(LevelResult& r, const AdaptInputs& in, cons
   if (!es.solution.summary.converged) return failure(r.level, es.solution.summary.message);
   if (!es.estimated) return failure(r.level, "no error estimate: " + es.message);
   double seconds_estimate = es.seconds;
-  if (in.solver.collocation == solver::Collocation::Square && solver::processes().size == 1 && solve_broke_down(es.solution.u, es.error)) {
+  if (es.solution.summary.collocation_rows == 0 && solver::processes().size == 1 && solve_broke_down(es.solution.u, es.error)) {
     solver::SolverOptions ls = in.solver;
     ls.collocation = solver::Collocation::LeastSquares;
     solver::EstimatedSolution again = solver::solve_and_estimate(r.cloud, in.problem, ls, higher);

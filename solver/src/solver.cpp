@@ -883,6 +883,19 @@ Eigen::VectorXd all_unknowns(const System& sys, const Eigen::VectorXd& free, boo
   return x;
 }
 
+// Whether the system is solved by least-squares collocation: as asked, or with `auto` where
+// some PDE row has convection and the system is factorised directly in one process without
+// a mean row (what least squares supports; docs/solver.md, "Least-squares collocation").
+bool least_squares_chosen(const SolverOptions& options, const System& sys) {
+  if (options.collocation != Collocation::Auto) return options.collocation == Collocation::LeastSquares;
+  const bool direct = options.linear_solver == LinearSolverKind::Direct ||
+                      (options.linear_solver == LinearSolverKind::Auto && static_cast<std::size_t>(sys.n_unknowns) <= options.direct_limit);
+  if (!direct || sys.part.size > 1 || sys.data.mean_fixed) return false;
+  for (int r = 0; r < sys.n_nodes; ++r)
+    if (!sys.fixed[r] && (sys.data.ax[r] != 0.0 || sys.data.ay[r] != 0.0)) return true;
+  return false;
+}
+
 // Assembles, factorises and solves; x holds every unknown (nodes, then ghosts). Without
 // keep_data the problem at the nodes (System::data, for a second assembly) is released
 // before the linear solver is set up.
@@ -890,7 +903,7 @@ bool solve_system(const core::PointCloud& cloud, const Problem& problem, const S
                   std::unique_ptr<detail::LinearSolver>& linear, Eigen::VectorXd& x, bool keep_data) {
   s.ranks = processes().size;
   if (!assemble(cloud, problem, options, s, sys, false)) return false;
-  if (options.collocation == Collocation::LeastSquares) {
+  if (least_squares_chosen(options, sys)) {
     if (!build_least_squares(cloud, problem, options, s, sys)) return false;
     Eigen::SparseMatrix<double>& normal = sys.ls->normal;
     normal = sys.ls->B.transpose() * sys.ls->B;

@@ -182,8 +182,11 @@ TEST(Benchmarks, NoLevelOfTheThinLayerBreaksDown) {
     std::snprintf(name, sizeof name, "level-%02zu", k);
     const auto level = nlohmann::json::parse(slurp(dir / "run" / name / "level.json"));
     const auto& solve = level.at("solve");
-    if (!solve.contains("collocation")) continue;
-    ASSERT_TRUE(solve.at("collocation").contains("rescued_square_est_max")) << name;
+    // collocation: auto solves every level of a convection problem by least squares; a
+    // level rescued from a broken square solve says so.
+    ASSERT_TRUE(solve.contains("collocation")) << name;
+    EXPECT_EQ(solve.at("collocation").at("scheme"), "least_squares") << name;
+    if (!solve.at("collocation").contains("rescued_square_est_max")) continue;
     EXPECT_LT(level.at("est_max").get<double>(), solve.at("collocation").at("rescued_square_est_max").get<double>()) << name;
     ++rescued;
   }

@@ -550,7 +550,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"quartic-basis-on-a-small-stencil", solve_case(kGoodProblem, "solver: {basis: quartic}\n"), 15, "solver.stencil_size",
                 "must be in [17, 60] for this basis"},
         BadCase{"unknown-collocation", solve_case(kGoodProblem, "solver: {collocation: lsq}\n"), 15, "solver.collocation",
-                "unknown collocation 'lsq'; one of square, least_squares"},
+                "unknown collocation 'lsq'; one of auto, square, least_squares"},
         BadCase{"unknown-linear-solver", solve_case(kGoodProblem, "solver: {linear_solver: cg}\n"), 15, "solver.linear_solver",
                 "one of auto, direct, iterative, petsc"},
         BadCase{"unknown-source-rule", solve_case(kGoodProblem, "solver: {source: average}\n"), 15, "solver.source",

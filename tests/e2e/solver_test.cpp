@@ -171,6 +171,24 @@ TEST(SolverLeastSquares, KeepsSecondOrderAndTheSquareSchemesErrors) {
 
 // A closed surface without reaction fixes its mean through a multiplier, which least squares
 // does not: the solve says so instead of solving something else.
+// collocation: auto (the default) takes least squares where some PDE row has convection and
+// the system is solved directly in one process; square on a Poisson problem, with PETSc, or
+// when asked.
+TEST(SolverLeastSquares, AutoChoosesLeastSquaresWhereThereIsConvection) {
+  const std::string layer = slurp(test::source_path("cases/solver/convection-layer.yaml"));
+  const std::string poisson = slurp(test::source_path("cases/solver/poisson-holes.yaml"));
+  const SolveRun chosen = run_text(layer, "auto-layer");
+  ASSERT_TRUE(chosen.summary.converged) << chosen.summary.message;
+  EXPECT_GT(chosen.summary.collocation_rows, chosen.uh.size());
+  const SolveRun asked = run_text(with_solver(layer, "{collocation: least_squares}"), "ls-layer");
+  EXPECT_EQ(asked.uh, chosen.uh);
+  EXPECT_EQ(run_text(with_solver(layer, "{collocation: square}"), "square-layer").summary.collocation_rows, 0u);
+  EXPECT_EQ(run_text(poisson, "auto-poisson").summary.collocation_rows, 0u);
+  if (solver::kPetscBuilt) {
+    EXPECT_EQ(run_text(with_solver(layer, "{linear_solver: petsc}"), "petsc-layer").summary.collocation_rows, 0u);
+  }
+}
+
 TEST(SolverLeastSquares, RefusesAClosedSurfaceWhoseMeanIsFixed) {
   const std::string t = slurp(test::source_path("cases/surfaces/sphere.yaml")) + "solver: {collocation: least_squares}\n";
   const auto dir = test::temp_dir("solver-ls-sphere");
@@ -203,8 +221,10 @@ TEST(SolverPetsc, AgreesWithTheDirectSolverOnPoissonAndConvectionDiffusion) {
   if (!solver::kPetscBuilt) GTEST_SKIP() << "built without PETSc";
   for (const char* file : {"cases/solver/poisson-holes.yaml", "cases/solver/convection-layer.yaml"}) {
     const std::string t = slurp(test::source_path(file));
-    const SolveRun direct = run_text(t, "petsc-direct");
-    const SolveRun petsc = run_text(with_solver(t, "{linear_solver: petsc}"), "petsc");
+    // Square collocation for both (auto takes least squares for convection with the direct
+    // solver only).
+    const SolveRun direct = run_text(with_solver(t, "{collocation: square}"), "petsc-direct");
+    const SolveRun petsc = run_text(with_solver(t, "{linear_solver: petsc, collocation: square}"), "petsc");
     ASSERT_TRUE(petsc.summary.converged) << file << ": " << petsc.summary.message;
     EXPECT_EQ(petsc.summary.linear_solver, "PETSc bcgs + hypre boomeramg");
     EXPECT_GT(petsc.summary.iterations, 0);

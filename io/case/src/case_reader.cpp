@@ -445,9 +445,7 @@ class CaseReader {
     if (g["stabilization"])
       o.stabilization = choice("stabilization", {"fic", "none"}) == 0 ? solver::Stabilization::Fic : solver::Stabilization::None;
     if (g["source"]) o.source = choice("source", {"mean", "point"}) == 0 ? solver::SourceRule::Mean : solver::SourceRule::Point;
-    if (g["collocation"])
-      o.collocation =
-          choice("collocation", {"square", "least_squares"}) == 0 ? solver::Collocation::Square : solver::Collocation::LeastSquares;
+    if (g["collocation"]) o.collocation = static_cast<solver::Collocation>(choice("collocation", {"auto", "square", "least_squares"}));
     if (model_ && g["source"] && o.source == solver::SourceRule::Mean)
       yaml_.fail(g["source"], "solver.source", "source: mean is for flat domains; a surface model's rows take the point values");
     if (g["stencil_size"]) o.stencil_size = yaml_.small_integer(g["stencil_size"], "solver.stencil_size");

@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 #include <random>
 
 namespace mfp::core {
@@ -95,6 +97,39 @@ TEST(PointIndex, EllipseQueriesMatchBruteForceAndTheBoxOrder) {
   EXPECT_FALSE(
       index.query_ellipse_until(Vec2(0.5, 0.5), Metric2::from_spacing(0.1, 0.1, 0.0), 1.0, [&](int, const Vec2&) { return ++seen < 3; }));
   EXPECT_EQ(seen, 3);
+}
+
+// min_over_box is the exact least value of the form over the box (the ellipse query prunes
+// cells with it): never above a sampled point of the box, and within the sampling's error of
+// the smallest sample, for centres inside, beside and diagonal to boxes, stretched up to 1e4.
+TEST(PointIndex, TheLeastValueOverABoxIsThatOfItsClosestPoint) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (int q = 0; q < 300; ++q) {
+    const Metric2 m = Metric2::from_spacing(std::pow(10.0, 2.0 * u(rng)), std::pow(10.0, -2.0 * u(rng)), 3.14159 * u(rng));
+    const Vec2 lo(u(rng) - 0.5, u(rng) - 0.5);
+    Box2 box;
+    box.extend(lo);
+    box.extend(lo + Vec2(0.05 + u(rng), 0.05 + u(rng)));
+    const Vec2 c(3.0 * u(rng) - 1.5, 3.0 * u(rng) - 1.5);
+    const double v = PointIndex::min_over_box(m, c, box);
+    const int n = 400;
+    double sampled = std::numeric_limits<double>::infinity();
+    for (int i = 0; i <= n; ++i) {
+      for (int j = 0; j <= n; ++j) {
+        const Vec2 p(box.lo.x() + box.size().x() * i / n, box.lo.y() + box.size().y() * j / n);
+        sampled = std::min(sampled, m.length_squared(p - c));
+      }
+    }
+    ASSERT_LE(v, sampled * (1.0 + 1e-12)) << "query " << q;
+    // The grid misses the minimiser by at most half a cell in each direction.
+    const Vec2 cell(box.size().x() / n, box.size().y() / n);
+    const double slack = 2.0 * std::sqrt(std::max(sampled, 0.0)) * m.length(cell) + m.length_squared(cell);
+    ASSERT_GE(v, sampled - slack) << "query " << q;
+    if (box.contains(c)) {
+      EXPECT_EQ(v, 0.0);
+    }
+  }
 }
 
 // changed_since is what lets smoothing skip a node's test: a box it calls unchanged since a

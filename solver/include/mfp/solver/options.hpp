@@ -26,8 +26,12 @@ enum class Stabilization { Fic, None };
 // Square: one collocation row per node, solved exactly. LeastSquares: a second row per PDE
 // node (the same operator on stencils of 4/3 the size, weight 0.1) and the system solved in
 // least squares, which removes the grid-scale modes that one row per node can leave on
-// strongly stretched clouds (docs/solver.md, "Least-squares collocation").
-enum class Collocation { Square, LeastSquares };
+// strongly stretched clouds (docs/solver.md, "Least-squares collocation"). Auto: least
+// squares where a PDE row has convection and the system is solved directly in one process
+// (no mean fixed), square otherwise: on the convection-diffusion benchmarks least squares
+// removed the estimate's spikes at stabilised rows and lowered the errors (docs/adapt.md,
+// "Least squares where there is convection").
+enum class Collocation { Auto, Square, LeastSquares };
 // The source a PDE row collocates (docs/solver.md, "The source at the nodes"): Mean, the
 // hat-weighted mean of f over the node's metric disc (the load of a linear finite element
 // per unit hat); Point, f at the node (where f is resolved at the node's scale).
@@ -53,7 +57,7 @@ struct SolverOptions {
   std::string petsc_options;
   core::SourceRef petsc_options_where;  // where they were given, for PETSc's refusal of them
   Stabilization stabilization = Stabilization::Fic;
-  Collocation collocation = Collocation::Square;
+  Collocation collocation = Collocation::Auto;
   SourceRule source = SourceRule::Point;
   // Crosswind diffusion, as a fraction of the streamline one (FIC only).
   double crosswind = 0.25;  // in [0, 1]
