@@ -10,6 +10,7 @@ add_library(mfp_solver
   src/linear_solver.cpp
   src/shape_functions.cpp
   src/solver.cpp
+  src/corner_singularities.cpp
   src/source.cpp
   src/stencil.cpp)
 target_include_directories(mfp_solver PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> PRIVATE ${UMFPACK_INCLUDE_DIR})

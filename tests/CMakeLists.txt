@@ -62,7 +62,8 @@ add_dependencies(e2e_test mfp)
 
 mfp_test(solver_test LINKS mfp_solver SOURCES
   unit/solver/shape_functions_test.cpp
-  unit/solver/source_test.cpp)
+  unit/solver/source_test.cpp
+  unit/solver/corner_singularities_test.cpp)
 target_include_directories(solver_test PRIVATE ${PROJECT_SOURCE_DIR}/solver/src)
 
 mfp_test(adapt_test LINKS mfp_adapt SOURCES

@@ -102,9 +102,8 @@ WlsFit wls_fit(const std::vector<core::Vec2>& points, const core::Metric2& metri
     double w = (std::exp(-(d / c) * (d / c)) - tail) / (1.0 - tail);
     if (!node_weights.empty()) w *= node_weights[static_cast<std::size_t>(j)];
     sqrt_w[j] = std::sqrt(w);
-    const double row[15] = {1.0,          x,         y,         x * x,         x * y,         y * y,         x * x * x,
-                            x * x * y,    x * y * y, y * y * y, x * x * x * x, x * x * x * y, x * x * y * y, x * y * y * y,
-                            y * y * y * y};
+    double row[15];
+    monomials(x, y, row);
     for (int k = 0; k < m; ++k) bj[k] = sqrt_w[j] * row[k];
   }
   // B = Q R by classical Gram-Schmidt with a second pass (orthogonal Q to working precision
@@ -162,28 +161,37 @@ WlsFit wls_fit(const std::vector<core::Vec2>& points, const core::Metric2& metri
 
 ShapeWeights wls_weights(const std::vector<core::Vec2>& points, const core::Metric2& metric, int m, double width, double enough,
                          const std::vector<double>& node_weights) {
-  const int n = static_cast<int>(points.size());
   const WlsFit fit = wls_fit(points, metric, m, width, enough, node_weights);
   ShapeWeights out;
   out.condition = fit.condition;
   out.condition_bounded = fit.condition_bounded;
   out.full_rank = fit.full_rank;
   if (!out.full_rank) return out;
-  const Eigen::MatrixXd& A = fit.coefficients;
-  const Eigen::Matrix2d& L = fit.L;
+  out.weights = centre_derivatives(fit.coefficients, fit.L);
+  return out;
+}
+
+Eigen::Matrix<double, kDerivatives, Eigen::Dynamic> centre_derivatives(const Eigen::MatrixXd& A, const Eigen::Matrix2d& L) {
   // Derivatives at xi = 0 in xi, then in x: grad_x = L grad_xi, H_x = L H_xi L (L symmetric).
   const Eigen::RowVectorXd u = A.row(0), ux = A.row(1), uy = A.row(2);
   const Eigen::RowVectorXd uxx = 2.0 * A.row(3), uxy = A.row(4), uyy = 2.0 * A.row(5);
-  out.weights.resize(kDerivatives, n);
-  out.weights.row(kValue) = u;
-  out.weights.row(kDx) = L(0, 0) * ux + L(1, 0) * uy;
-  out.weights.row(kDy) = L(0, 1) * ux + L(1, 1) * uy;
+  Eigen::Matrix<double, kDerivatives, Eigen::Dynamic> out(kDerivatives, A.cols());
+  out.row(kValue) = u;
+  out.row(kDx) = L(0, 0) * ux + L(1, 0) * uy;
+  out.row(kDy) = L(0, 1) * ux + L(1, 1) * uy;
   const double l00 = L(0, 0), l01 = L(0, 1), l11 = L(1, 1);
   // H_x(r, s) = sum_ab L(a, r) H_xi(a, b) L(b, s).
-  out.weights.row(kDxx) = l00 * l00 * uxx + 2.0 * l00 * l01 * uxy + l01 * l01 * uyy;
-  out.weights.row(kDxy) = l00 * l01 * uxx + (l00 * l11 + l01 * l01) * uxy + l01 * l11 * uyy;
-  out.weights.row(kDyy) = l01 * l01 * uxx + 2.0 * l01 * l11 * uxy + l11 * l11 * uyy;
+  out.row(kDxx) = l00 * l00 * uxx + 2.0 * l00 * l01 * uxy + l01 * l01 * uyy;
+  out.row(kDxy) = l00 * l01 * uxx + (l00 * l11 + l01 * l01) * uxy + l01 * l11 * uyy;
+  out.row(kDyy) = l01 * l01 * uxx + 2.0 * l01 * l11 * uxy + l11 * l11 * uyy;
   return out;
+}
+
+void monomials(double x, double y, double (&row)[15]) {
+  const double v[15] = {1.0,          x,         y,         x * x,         x * y,         y * y,         x * x * x,
+                        x * x * y,    x * y * y, y * y * y, x * x * x * x, x * x * x * y, x * x * y * y, x * y * y * y,
+                        y * y * y * y};
+  std::copy(v, v + 15, row);
 }
 
 }  // namespace mfp::solver

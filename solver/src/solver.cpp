@@ -5,6 +5,7 @@
 #include "mfp/solver/shape_functions.hpp"
 #include "mfp/solver/stencil.hpp"
 
+#include "corner_singularities.hpp"
 #include "linear_solver.hpp"
 #include "source.hpp"
 
@@ -58,6 +59,9 @@ std::string SolveSummary::brief_report() const {
                 ranks > 1 ? (" on " + std::to_string(ranks) + " processes").c_str() : "");
   std::string out = buf;
   if (collocation_rows > 0) out += "; least squares over " + std::to_string(collocation_rows) + " rows";
+  if (enriched_rows > 0)
+    out += "; " + std::to_string(enriched_rows) + " rows enriched at " + std::to_string(singular_corners) + " corner" +
+           (singular_corners == 1 ? "" : "s");
   if (mean_fixed) {
     char mean[120];
     std::snprintf(mean, sizeof mean, "; u is defined up to a constant: its mean is fixed to %.6g", mean_value);
@@ -310,7 +314,42 @@ class Assembly {
     s.mean_fixed = d.mean_fixed;
     s.mean_value = d.mean_target;
     s.source = options.source;
+    find_singular_corners();
     s.times.add("coefficients", clock.seconds());
+  }
+
+  // The corners whose singular functions the rows near them fit (flat domains; the
+  // condition of each curve from its nodes').
+  void find_singular_corners() {
+    corners.clear();
+    if (!options.corner_singularities || builder->on_surface()) return;
+    std::vector<detail::EdgeCondition> by_curve(cloud.curve_names.size(), detail::EdgeCondition::None);
+    for (int i = 0; i < n_nodes; ++i) {
+      if (cloud.kind[i] != core::NodeKind::Boundary || cloud.curve[i] < 0) continue;
+      by_curve[static_cast<std::size_t>(cloud.curve[i])] = d.bc[i] == NodeBc::Dirichlet ? detail::EdgeCondition::Dirichlet
+                                                           : d.bc[i] == NodeBc::Neumann ? detail::EdgeCondition::Flux
+                                                                                        : detail::EdgeCondition::None;
+    }
+    corners = detail::singular_corners(cloud, by_curve);
+    s.singular_corners = corners.size();
+  }
+
+  // Node i's fit with the singular functions of the corners within their radius of it: the
+  // rows are then exact for them.
+  void enrich_at(int i) {
+    if (corners.empty()) return;
+    std::vector<Vec2> pts;
+    pts.reserve(stencils[i].size());
+    for (int j : stencils[i]) pts.push_back(in_frame(i, j));
+    std::vector<const detail::SingularCorner*> near;
+    for (const detail::SingularCorner& c : corners) {
+      const double r = (pts[0] - c.at).norm();
+      if (r > 0.0 && r <= c.radius) near.push_back(&c);
+    }
+    if (near.empty()) return;
+    const std::optional<core::Metric2> metric = frame_metric(i, chosen_fit[i].first);
+    if (!metric) return;
+    if (detail::enrich_weights(weights[i], pts, *metric, m, chosen_fit[i].second, area_weights_of(i), near)) enriched[i] = 1;
   }
 
   // Flux conditions (Neumann, Robin) get a ghost node one metric unit outside along the
@@ -374,6 +413,7 @@ class Assembly {
     condition.assign(n_nodes, 0.0);
     condition_bounded.assign(n_nodes, 0);
     chosen_fit.assign(n_nodes, {0, 0.0});
+    enriched.assign(n_nodes, 0);
     begin_rows(sys);
 #pragma omp parallel for schedule(dynamic, 256)
     for (int i = first; i < last; ++i) {
@@ -384,6 +424,7 @@ class Assembly {
       assemble_row(i, sys);
       weights[i] = ShapeWeights();
     }
+    s.enriched_rows = static_cast<std::size_t>(std::count(enriched.begin(), enriched.end(), 1));
     s.times.add("shape_functions", clock.seconds());
   }
 
@@ -691,6 +732,7 @@ class Assembly {
       weights[i] = std::move(best);
       stencils[i] = std::move(best_stencil);
       chosen_fit[i] = best_fit;
+      enrich_at(i);
     }
   }
 
@@ -762,6 +804,8 @@ class Assembly {
   std::vector<double> condition;
   std::vector<char> condition_bounded;             // condition[i] is a bound only (ShapeWeights)
   std::vector<std::pair<int, double>> chosen_fit;  // per row: the chosen fit's frame and weight width
+  std::vector<detail::SingularCorner> corners;     // whose functions the fits near them add
+  std::vector<char> enriched;                      // rows whose fit has them
   // The rows being assembled (begin_rows .. finish_rows).
   std::vector<std::vector<std::pair<int, double>>> rows;
   Eigen::VectorXd rhs;

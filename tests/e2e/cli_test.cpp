@@ -551,6 +551,8 @@ INSTANTIATE_TEST_SUITE_P(
                 "must be in [17, 60] for this basis"},
         BadCase{"unknown-collocation", solve_case(kGoodProblem, "solver: {collocation: lsq}\n"), 15, "solver.collocation",
                 "unknown collocation 'lsq'; one of auto, square, least_squares"},
+        BadCase{"unknown-corner-singularities", solve_case(kGoodProblem, "solver: {corner_singularities: yes}\n"), 15,
+                "solver.corner_singularities", "unknown corner_singularities 'yes'; one of enrich, none"},
         BadCase{"unknown-linear-solver", solve_case(kGoodProblem, "solver: {linear_solver: cg}\n"), 15, "solver.linear_solver",
                 "one of auto, direct, iterative, petsc"},
         BadCase{"unknown-source-rule", solve_case(kGoodProblem, "solver: {source: average}\n"), 15, "solver.source",

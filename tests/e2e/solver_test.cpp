@@ -189,6 +189,21 @@ TEST(SolverLeastSquares, AutoChoosesLeastSquaresWhereThereIsConvection) {
   }
 }
 
+// corner_singularities: enrich on the slit (u = r^(1/2) sin(theta / 2), exactly the tip's
+// singular function): the rows near the tip fit it, and the max error falls from the
+// tip's O(h^(1/2)) to that of the smooth part.
+TEST(SolverCorners, EnrichingTheRowsAtTheSlitsTipRemovesItsError) {
+  const std::string slit = slurp(test::source_path("cases/benchmarks/slit.yaml"));
+  const SolveRun plain = run_text(slit, "slit-plain");
+  const SolveRun enriched = run_text(with_solver(slit, "{corner_singularities: enrich}"), "slit-enriched");
+  ASSERT_TRUE(enriched.summary.converged) << enriched.summary.message;
+  EXPECT_EQ(plain.summary.singular_corners, 0u);
+  EXPECT_EQ(enriched.summary.singular_corners, 1u);
+  EXPECT_GT(enriched.summary.enriched_rows, enriched.nodes / 10);
+  EXPECT_GT(plain.errors.max_abs, 1e-2);
+  EXPECT_LT(enriched.errors.max_abs, 1e-2 * plain.errors.max_abs);
+}
+
 TEST(SolverLeastSquares, RefusesAClosedSurfaceWhoseMeanIsFixed) {
   const std::string t = slurp(test::source_path("cases/surfaces/sphere.yaml")) + "solver: {collocation: least_squares}\n";
   const auto dir = test::temp_dir("solver-ls-sphere");

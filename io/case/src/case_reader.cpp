@@ -420,9 +420,10 @@ class CaseReader {
   }
 
   void read_solver(const YAML::Node& g) {
-    yaml_.expect_map(g, "solver",
-                     {"stencil_size", "basis", "linear_solver", "stabilization", "max_condition", "tolerance", "max_iterations",
-                      "direct_limit", "crosswind", "ilut_drop", "ilut_fill", "weight_width", "petsc_options", "source", "collocation"});
+    yaml_.expect_map(
+        g, "solver",
+        {"stencil_size", "basis", "linear_solver", "stabilization", "max_condition", "tolerance", "max_iterations", "direct_limit",
+         "crosswind", "ilut_drop", "ilut_fill", "weight_width", "petsc_options", "source", "collocation", "corner_singularities"});
     note(g, "solver");
     solver::SolverOptions& o = case_.solver;
     auto choice = [&](const char* k, std::initializer_list<const char*> names) -> int {
@@ -446,6 +447,7 @@ class CaseReader {
       o.stabilization = choice("stabilization", {"fic", "none"}) == 0 ? solver::Stabilization::Fic : solver::Stabilization::None;
     if (g["source"]) o.source = choice("source", {"mean", "point"}) == 0 ? solver::SourceRule::Mean : solver::SourceRule::Point;
     if (g["collocation"]) o.collocation = static_cast<solver::Collocation>(choice("collocation", {"auto", "square", "least_squares"}));
+    if (g["corner_singularities"]) o.corner_singularities = choice("corner_singularities", {"enrich", "none"}) == 0;
     if (model_ && g["source"] && o.source == solver::SourceRule::Mean)
       yaml_.fail(g["source"], "solver.source", "source: mean is for flat domains; a surface model's rows take the point values");
     if (g["stencil_size"]) o.stencil_size = yaml_.small_integer(g["stencil_size"], "solver.stencil_size");

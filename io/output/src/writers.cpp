@@ -569,6 +569,7 @@ nlohmann::json solve_summary_json(const solver::SolveSummary& s, const solver::E
   if (s.mean_fixed) j["mean_fixed"] = s.mean_value;
   // Least-squares collocation only (the square scheme's files are unchanged).
   if (s.collocation_rows > 0) j["collocation"] = {{"scheme", "least_squares"}, {"rows", s.collocation_rows}};
+  if (s.enriched_rows > 0) j["corner_singularities"] = {{"corners", s.singular_corners}, {"rows", s.enriched_rows}};
   j["linear_solver"] = {{"name", s.linear_solver}, {"nonzeros", s.nonzeros},   {"iterations", s.iterations},
                         {"residual", s.residual},  {"converged", s.converged}, {"message", s.message}};
   nlohmann::json times = nlohmann::json::object();

@@ -72,6 +72,13 @@ struct SolverOptions {
   // projection however the cloud is graded. The error estimate's operator sets it
   // (adapt.estimate_weights, docs/adapt.md "The estimate's weights"); the solve does not.
   bool area_weights = false;
+  // At the corners of a flat domain whose leading singular exponent is below 2 and not an
+  // integer (re-entrant corners, cracks, obtuse corners between Dirichlet edges, ...), the
+  // rows whose stencils reach the corner fit the singular function r^lambda sin/cos(lambda
+  // theta) besides the polynomial basis (docs/solver.md, "Corner singularities"). Opt-in
+  // (`solver.corner_singularities: enrich`) until the estimate's single-level spikes with it
+  // are understood.
+  bool corner_singularities = false;
   // Iterative solvers (Eigen's and PETSc's): relative residual and iteration cap.
   double tolerance = 1e-10;
   int max_iterations = 5000;

@@ -52,6 +52,11 @@ struct WlsFit {
   bool condition_bounded = false;
   bool full_rank = false;
 };
+// The basis in xi at (x, y), in the order above.
+void monomials(double x, double y, double (&row)[15]);
+// The weights of u, u_x, ..., u_yy at the centre (in x) from a fit's coefficient weights
+// (rows 0..5: 1, x, y, x^2, xy, y^2 in xi = L (x - x0)).
+Eigen::Matrix<double, kDerivatives, Eigen::Dynamic> centre_derivatives(const Eigen::MatrixXd& coefficients, const Eigen::Matrix2d& L);
 // node_weights: factors of the nodes' weights (empty: none).
 WlsFit wls_fit(const std::vector<core::Vec2>& points, const core::Metric2& metric, int basis_size, double width, double enough = 0.0,
                const std::vector<double>& node_weights = {});

@@ -44,6 +44,10 @@ struct SolveSummary {
   double mean_value = 0.0;
   // Least-squares collocation: the rows of the overdetermined system (0 with square collocation).
   std::size_t collocation_rows = 0;
+  // Corner singularities (docs/solver.md): the corners whose leading singular function the
+  // fits near them add to their basis, and the rows so enriched (this process's).
+  std::size_t singular_corners = 0;
+  std::size_t enriched_rows = 0;
   // Linear solve.
   std::string linear_solver;
   std::size_t nonzeros = 0;

@@ -1,0 +1,143 @@
+#include "corner_singularities.hpp"
+
+#include <Eigen/QR>
+
+#include <cmath>
+#include <complex>
+#include <numbers>
+
+namespace mfp::solver::detail {
+
+namespace {
+constexpr double kPi = std::numbers::pi;
+double cross(const core::Vec2& a, const core::Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
+}  // namespace
+
+std::vector<SingularCorner> singular_corners(const core::PointCloud& cloud, const std::vector<EdgeCondition>& condition) {
+  const std::size_t n = cloud.size();
+  std::vector<int> into(n, -1), out_of(n, -1), count_in(n, 0), count_out(n, 0);
+  for (const auto& s : cloud.segments) {
+    out_of[static_cast<std::size_t>(s[0])] = s[1];
+    ++count_out[static_cast<std::size_t>(s[0])];
+    into[static_cast<std::size_t>(s[1])] = s[0];
+    ++count_in[static_cast<std::size_t>(s[1])];
+  }
+  const auto edge_condition = [&](int curve) {
+    return curve >= 0 && static_cast<std::size_t>(curve) < condition.size() ? condition[static_cast<std::size_t>(curve)] : EdgeCondition::None;
+  };
+  std::vector<SingularCorner> out;
+  for (std::size_t c = 0; c < n; ++c) {
+    if (cloud.kind[c] != core::NodeKind::Control || count_in[c] != 1 || count_out[c] != 1) continue;
+    const core::Vec2 at = cloud.uv[c];
+    const core::Vec2 to_b = cloud.uv[static_cast<std::size_t>(out_of[c])] - at, to_a = cloud.uv[static_cast<std::size_t>(into[c])] - at;
+    if (!(to_b.norm() > 0.0) || !(to_a.norm() > 0.0)) continue;
+    SingularCorner k;
+    k.at = at;
+    k.first = to_b.normalized();
+    const core::Vec2 second = to_a.normalized();
+    double omega = std::atan2(cross(k.first, second), k.first.dot(second));
+    if (omega <= 1e-9) omega += 2.0 * kPi;
+    k.omega = omega;
+    // The edge theta = 0 leaves the corner (the curve after it), theta = omega arrives.
+    const EdgeCondition c0 = edge_condition(cloud.curve[c]), c1 = edge_condition(cloud.curve_prev[c]);
+    if (c0 == EdgeCondition::None || c1 == EdgeCondition::None) continue;
+    const bool crack = omega > 2.0 * kPi - 1e-6;
+    if (crack && (c0 != EdgeCondition::Dirichlet || c1 != EdgeCondition::Dirichlet)) continue;
+    k.lambda = (c0 == c1 ? kPi : 0.5 * kPi) / omega;
+    k.sine = c0 == EdgeCondition::Dirichlet;
+    if (k.lambda >= 2.0 - 1e-9 || std::abs(k.lambda - std::round(k.lambda)) < 1e-6) continue;
+    // The next control node either way along the loop.
+    double nearest = INFINITY;
+    for (const std::vector<int>* next : {&out_of, &into}) {
+      int j = (*next)[c];
+      for (std::size_t step = 0; step < n && j >= 0; ++step) {
+        if (cloud.kind[static_cast<std::size_t>(j)] == core::NodeKind::Control) {
+          if (static_cast<std::size_t>(j) != c) nearest = std::min(nearest, (cloud.uv[static_cast<std::size_t>(j)] - at).norm());
+          break;
+        }
+        j = (*next)[static_cast<std::size_t>(j)];
+      }
+    }
+    if (!std::isfinite(nearest) || !(nearest > 0.0)) continue;
+    k.radius = 0.5 * nearest;
+    out.push_back(k);
+  }
+  return out;
+}
+
+std::array<double, 6> singular_function(const SingularCorner& corner, const core::Vec2& p) {
+  const core::Vec2 q = p - corner.at;
+  const double r = q.norm();
+  if (!(r > 0.0)) return {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+  double theta = std::atan2(cross(corner.first, q), corner.first.dot(q));
+  if (theta < -0.5 * (2.0 * kPi - corner.omega)) theta += 2.0 * kPi;
+  const double lam = corner.lambda;
+  using C = std::complex<double>;
+  // f(z) = z'^lam, z' = e^(-i phi) (z - corner); f' and f'' in z = x + i y.
+  const C rot(corner.first.x(), -corner.first.y());
+  const C f = std::polar(std::pow(r, lam), lam * theta);
+  const C f1 = lam * std::polar(std::pow(r, lam - 1.0), (lam - 1.0) * theta) * rot;
+  const C f2 = lam * (lam - 1.0) * std::polar(std::pow(r, lam - 2.0), (lam - 2.0) * theta) * rot * rot;
+  if (corner.sine) return {f.imag(), f1.imag(), f1.real(), f2.imag(), f2.real(), -f2.imag()};
+  return {f.real(), f1.real(), -f1.imag(), f2.real(), -f2.imag(), -f2.real()};
+}
+
+bool enrich_weights(ShapeWeights& w, const std::vector<core::Vec2>& points, const core::Metric2& metric, int m, double width,
+                    const std::vector<double>& node_weights, const std::vector<const SingularCorner*>& corners) {
+  const int n = static_cast<int>(points.size()), k = static_cast<int>(corners.size());
+  if (k == 0 || n < m + k) return false;
+  const Eigen::Matrix2d L = metric.sqrt().matrix();
+  std::vector<Eigen::Vector2d> xi(static_cast<std::size_t>(n));
+  double dmax = 0.0;
+  for (int j = 0; j < n; ++j) {
+    xi[static_cast<std::size_t>(j)] = L * (points[static_cast<std::size_t>(j)] - points[0]);
+    dmax = std::max(dmax, xi[static_cast<std::size_t>(j)].norm());
+  }
+  const double dm = 1.5 * dmax, c = width * dm, tail = std::exp(-(dm / c) * (dm / c));
+  // The corners' functions at the nodes, less their value at the centre and scaled to a
+  // largest deviation of 1 (the columns then compare with the monomials in xi).
+  Eigen::MatrixXd s(n, k);
+  std::vector<std::array<double, 6>> at_centre(static_cast<std::size_t>(k));
+  std::vector<double> scale(static_cast<std::size_t>(k));
+  for (int q = 0; q < k; ++q) {
+    at_centre[static_cast<std::size_t>(q)] = singular_function(*corners[static_cast<std::size_t>(q)], points[0]);
+    double largest = 0.0;
+    for (int j = 0; j < n; ++j) {
+      s(j, q) = singular_function(*corners[static_cast<std::size_t>(q)], points[static_cast<std::size_t>(j)])[0] - at_centre[static_cast<std::size_t>(q)][0];
+      largest = std::max(largest, std::abs(s(j, q)));
+    }
+    if (!(largest > 0.0) || !std::isfinite(largest)) return false;
+    scale[static_cast<std::size_t>(q)] = largest;
+    s.col(q) /= largest;
+  }
+  Eigen::MatrixXd B(n, m + k);
+  Eigen::VectorXd sqrt_w(n);
+  for (int j = 0; j < n; ++j) {
+    const double x = xi[static_cast<std::size_t>(j)].x(), y = xi[static_cast<std::size_t>(j)].y(), d = xi[static_cast<std::size_t>(j)].norm();
+    double wj = (std::exp(-(d / c) * (d / c)) - tail) / (1.0 - tail);
+    if (!node_weights.empty()) wj *= node_weights[static_cast<std::size_t>(j)];
+    sqrt_w(j) = std::sqrt(wj);
+    double row[15];
+    monomials(x, y, row);
+    for (int a = 0; a < m; ++a) B(j, a) = sqrt_w(j) * row[a];
+    for (int q = 0; q < k; ++q) B(j, m + q) = sqrt_w(j) * s(j, q);
+  }
+  Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(B);
+  qr.setThreshold(1e-12);
+  if (qr.rank() < m + k) return false;
+  const Eigen::MatrixXd coefficients = qr.solve(Eigen::MatrixXd(sqrt_w.asDiagonal()));  // (m + k) x n
+  if (!coefficients.allFinite()) return false;
+  // The polynomial's derivatives at the centre (as wls_weights), plus each function's
+  // derivatives there times its coefficient.
+  Eigen::Matrix<double, kDerivatives, Eigen::Dynamic> out = centre_derivatives(coefficients.topRows(m), L);
+  for (int q = 0; q < k; ++q) {
+    const Eigen::RowVectorXd cq = coefficients.row(m + q) / scale[static_cast<std::size_t>(q)];
+    const auto& ds = at_centre[static_cast<std::size_t>(q)];
+    for (int d = 1; d < kDerivatives; ++d) out.row(d) += ds[static_cast<std::size_t>(d)] * cq;
+  }
+  if (!out.allFinite()) return false;
+  w.weights = std::move(out);
+  return true;
+}
+
+}  // namespace mfp::solver::detail
