@@ -23,7 +23,8 @@ std::vector<SingularCorner> singular_corners(const core::PointCloud& cloud, cons
     ++count_in[static_cast<std::size_t>(s[1])];
   }
   const auto edge_condition = [&](int curve) {
-    return curve >= 0 && static_cast<std::size_t>(curve) < condition.size() ? condition[static_cast<std::size_t>(curve)] : EdgeCondition::None;
+    return curve >= 0 && static_cast<std::size_t>(curve) < condition.size() ? condition[static_cast<std::size_t>(curve)]
+                                                                            : EdgeCondition::None;
   };
   std::vector<SingularCorner> out;
   for (std::size_t c = 0; c < n; ++c) {
@@ -93,7 +94,7 @@ bool enrich_weights(ShapeWeights& w, const std::vector<core::Vec2>& points, cons
     xi[static_cast<std::size_t>(j)] = L * (points[static_cast<std::size_t>(j)] - points[0]);
     dmax = std::max(dmax, xi[static_cast<std::size_t>(j)].norm());
   }
-  const double dm = 1.5 * dmax, c = width * dm, tail = std::exp(-(dm / c) * (dm / c));
+  const FitWeight weight(dmax, width);
   // The corners' functions at the nodes, less their value at the centre and scaled to a
   // largest deviation of 1 (the columns then compare with the monomials in xi).
   Eigen::MatrixXd s(n, k);
@@ -103,7 +104,8 @@ bool enrich_weights(ShapeWeights& w, const std::vector<core::Vec2>& points, cons
     at_centre[static_cast<std::size_t>(q)] = singular_function(*corners[static_cast<std::size_t>(q)], points[0]);
     double largest = 0.0;
     for (int j = 0; j < n; ++j) {
-      s(j, q) = singular_function(*corners[static_cast<std::size_t>(q)], points[static_cast<std::size_t>(j)])[0] - at_centre[static_cast<std::size_t>(q)][0];
+      s(j, q) = singular_function(*corners[static_cast<std::size_t>(q)], points[static_cast<std::size_t>(j)])[0] -
+                at_centre[static_cast<std::size_t>(q)][0];
       largest = std::max(largest, std::abs(s(j, q)));
     }
     if (!(largest > 0.0) || !std::isfinite(largest)) return false;
@@ -113,8 +115,9 @@ bool enrich_weights(ShapeWeights& w, const std::vector<core::Vec2>& points, cons
   Eigen::MatrixXd B(n, m + k);
   Eigen::VectorXd sqrt_w(n);
   for (int j = 0; j < n; ++j) {
-    const double x = xi[static_cast<std::size_t>(j)].x(), y = xi[static_cast<std::size_t>(j)].y(), d = xi[static_cast<std::size_t>(j)].norm();
-    double wj = (std::exp(-(d / c) * (d / c)) - tail) / (1.0 - tail);
+    const double x = xi[static_cast<std::size_t>(j)].x(), y = xi[static_cast<std::size_t>(j)].y(),
+                 d = xi[static_cast<std::size_t>(j)].norm();
+    double wj = weight(d);
     if (!node_weights.empty()) wj *= node_weights[static_cast<std::size_t>(j)];
     sqrt_w(j) = std::sqrt(wj);
     double row[15];

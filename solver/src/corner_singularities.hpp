@@ -36,8 +36,8 @@ struct SingularCorner {
 };
 
 // The corners of a flat cloud (its control nodes with one boundary segment in and one out)
-// whose leading exponent is below 2 and not an integer. condition: per node, the condition
-// of its boundary curve (None for interior nodes or Robin). Cracks (omega = 2 pi) only with
+// whose leading exponent is below 2 and not an integer. condition: per curve (cloud.curve
+// indices), its condition (None for Robin or unknown). Cracks (omega = 2 pi) only with
 // Dirichlet on both faces (the angular function of a flux face is not single-valued there).
 std::vector<SingularCorner> singular_corners(const core::PointCloud& cloud, const std::vector<EdgeCondition>& condition);
 

@@ -91,15 +91,17 @@ class EigenIterativeSolver final : public LinearSolver {
 
 }  // namespace
 
+LinearSolverKind linear_solver_kind(const SolverOptions& options, std::size_t unknowns, bool bordered) {
+  if (options.linear_solver != LinearSolverKind::Auto) return options.linear_solver;
+  // A bordered system (a closed surface's mean row and multiplier, one dense row and column)
+  // is solved directly at any size: BoomerAMG does not converge on it (sphere.yaml at 5100
+  // nodes: 5000 iterations, residual 1.0), and the direct solvers order the dense row last.
+  if (unknowns <= options.direct_limit || bordered) return LinearSolverKind::Direct;
+  return kPetscBuilt ? LinearSolverKind::Petsc : LinearSolverKind::Iterative;
+}
+
 std::unique_ptr<LinearSolver> make_linear_solver(const SolverOptions& options, std::size_t unknowns, int processes, bool bordered) {
-  LinearSolverKind kind = options.linear_solver;
-  if (kind == LinearSolverKind::Auto) {
-    // A bordered system (a closed surface's mean row and multiplier, one dense row and column)
-    // is solved directly at any size: BoomerAMG does not converge on it (sphere.yaml at 5100
-    // nodes: 5000 iterations, residual 1.0), and the direct solvers order the dense row last.
-    if (unknowns <= options.direct_limit || bordered) kind = LinearSolverKind::Direct;
-    else kind = kPetscBuilt ? LinearSolverKind::Petsc : LinearSolverKind::Iterative;
-  }
+  const LinearSolverKind kind = linear_solver_kind(options, unknowns, bordered);
   MFP_CHECK(processes == 1 || kind != LinearSolverKind::Iterative, "Eigen's iterative solver runs in one process only");
   if (kind == LinearSolverKind::Iterative) return std::make_unique<EigenIterativeSolver>();
   if (kind == LinearSolverKind::Direct && processes == 1) return std::make_unique<UmfpackSolver>();

@@ -44,6 +44,8 @@ class LinearSolver {
 // (petsc without PETSc, iterative across processes) is refused by the case reader and the
 // command line before; here it is an internal error.
 std::unique_ptr<LinearSolver> make_linear_solver(const SolverOptions& options, std::size_t unknowns, int processes, bool bordered = false);
+// The kind make_linear_solver takes: options.linear_solver, or auto's choice for the size.
+LinearSolverKind linear_solver_kind(const SolverOptions& options, std::size_t unknowns, bool bordered);
 
 // PETSc's solver (petsc_solver.cpp); null when mfp is built without PETSc.
 std::unique_ptr<LinearSolver> make_petsc_solver(bool direct);

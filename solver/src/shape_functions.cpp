@@ -93,13 +93,12 @@ WlsFit wls_fit(const std::vector<core::Vec2>& points, const core::Metric2& metri
     q[row_of(j) + 1] = x.y();
     dmax = std::max(dmax, x.norm());
   }
-  const double dm = 1.5 * dmax, c = width * dm;
-  const double tail = std::exp(-(dm / c) * (dm / c));
+  const FitWeight weight(dmax, width);
   for (int j = 0; j < n; ++j) {
     double* bj = q.data() + row_of(j);
     const double x = bj[0], y = bj[1];
     const double d = std::sqrt(x * x + y * y);
-    double w = (std::exp(-(d / c) * (d / c)) - tail) / (1.0 - tail);
+    double w = weight(d);
     if (!node_weights.empty()) w *= node_weights[static_cast<std::size_t>(j)];
     sqrt_w[j] = std::sqrt(w);
     double row[15];

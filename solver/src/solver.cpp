@@ -107,6 +107,8 @@ struct NodeData {
   bool mean_fixed = false;
   double mean_target = 0.0;
   std::vector<double> mean_weight;
+  // Whether row i has a convective term.
+  bool convects(std::size_t i) const { return ax[i] != 0.0 || ay[i] != 0.0; }
 };
 
 // The condition node i carries: of its curve and, at a joint, the curve before it (not the
@@ -337,16 +339,15 @@ class Assembly {
   // Node i's fit with the singular functions of the corners within their radius of it: the
   // rows are then exact for them.
   void enrich_at(int i) {
-    if (corners.empty()) return;
-    std::vector<Vec2> pts;
-    pts.reserve(stencils[i].size());
-    for (int j : stencils[i]) pts.push_back(in_frame(i, j));
     std::vector<const detail::SingularCorner*> near;
     for (const detail::SingularCorner& c : corners) {
-      const double r = (pts[0] - c.at).norm();
+      const double r = (in_frame(i, i) - c.at).norm();
       if (r > 0.0 && r <= c.radius) near.push_back(&c);
     }
     if (near.empty()) return;
+    std::vector<Vec2> pts;
+    pts.reserve(stencils[i].size());
+    for (int j : stencils[i]) pts.push_back(in_frame(i, j));
     const std::optional<core::Metric2> metric = frame_metric(i, chosen_fit[i].first);
     if (!metric) return;
     if (detail::enrich_weights(weights[i], pts, *metric, m, chosen_fit[i].second, area_weights_of(i), near)) enriched[i] = 1;
@@ -740,7 +741,7 @@ class Assembly {
   // over the centre's, det(M_j)^(-1/2) / det(M_i)^(-1/2) (a ghost counts as the centre), the
   // factors of its weight in the fit; else none.
   std::vector<double> area_weights_of(int i) const {
-    if (!options.area_weights || d.ax[i] != 0.0 || d.ay[i] != 0.0) return {};
+    if (!options.area_weights || d.convects(static_cast<std::size_t>(i))) return {};
     const double centre = 1.0 / std::sqrt(builder->metric(i).det());
     std::vector<double> out;
     out.reserve(stencils[i].size());
@@ -932,11 +933,11 @@ Eigen::VectorXd all_unknowns(const System& sys, const Eigen::VectorXd& free, boo
 // a mean row (what least squares supports; docs/solver.md, "Least-squares collocation").
 bool least_squares_chosen(const SolverOptions& options, const System& sys) {
   if (options.collocation != Collocation::Auto) return options.collocation == Collocation::LeastSquares;
-  const bool direct = options.linear_solver == LinearSolverKind::Direct ||
-                      (options.linear_solver == LinearSolverKind::Auto && static_cast<std::size_t>(sys.n_unknowns) <= options.direct_limit);
-  if (!direct || sys.part.size > 1 || sys.data.mean_fixed) return false;
+  if (sys.part.size > 1 || sys.data.mean_fixed ||
+      detail::linear_solver_kind(options, static_cast<std::size_t>(sys.n_unknowns), false) != LinearSolverKind::Direct)
+    return false;
   for (int r = 0; r < sys.n_nodes; ++r)
-    if (!sys.fixed[r] && (sys.data.ax[r] != 0.0 || sys.data.ay[r] != 0.0)) return true;
+    if (!sys.fixed[r] && sys.data.convects(static_cast<std::size_t>(r))) return true;
   return false;
 }
 

@@ -112,7 +112,9 @@ TEST(CornerSingularities, TheEnrichedFitIsExactForTheSingularFunctionPlusAQuadra
     const core::Vec2 p = x0 + 0.02 * core::Vec2(u(rng), u(rng));
     if (!(std::abs(p.y()) < 1e-9 && p.x() > 0)) pts.push_back(p);
   }
-  const auto field = [&](const core::Vec2& p) { return 1.0 + 2.0 * p.x() - p.y() + 3.0 * p.x() * p.y() + 2.5 * singular_function(c, p)[0]; };
+  const auto field = [&](const core::Vec2& p) {
+    return 1.0 + 2.0 * p.x() - p.y() + 3.0 * p.x() * p.y() + 2.5 * singular_function(c, p)[0];
+  };
   for (int m : {6, 15}) {
     if (m == 15)
       while (pts.size() < 40) pts.push_back(x0 + 0.02 * core::Vec2(u(rng), u(rng)));

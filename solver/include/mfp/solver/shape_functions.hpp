@@ -18,6 +18,8 @@
 
 #include <Eigen/Core>
 
+#include <cmath>
+
 #include <vector>
 
 namespace mfp::solver {
@@ -51,6 +53,20 @@ struct WlsFit {
   double condition = 0.0;
   bool condition_bounded = false;
   bool full_rank = false;
+};
+// The normalised Gaussian weight of the fits at distance d (in xi) from the centre, for a
+// stencil whose farthest node is at dmax: dm = 1.5 dmax, c = width dm.
+class FitWeight {
+ public:
+  FitWeight(double dmax, double width) {
+    const double dm = 1.5 * dmax;
+    c_ = width * dm;
+    tail_ = std::exp(-(dm / c_) * (dm / c_));
+  }
+  double operator()(double d) const { return (std::exp(-(d / c_) * (d / c_)) - tail_) / (1.0 - tail_); }
+
+ private:
+  double c_ = 0.0, tail_ = 0.0;
 };
 // The basis in xi at (x, y), in the order above.
 void monomials(double x, double y, double (&row)[15]);
