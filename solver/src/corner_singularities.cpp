@@ -60,18 +60,25 @@ std::vector<SingularCorner> singular_corners(const core::PointCloud& cloud, cons
       }
     }
     if (!std::isfinite(nearest) || !(nearest > 0.0)) continue;
-    k.radius = 0.5 * nearest;
+    k.radius = nearest;
     out.push_back(k);
   }
   return out;
 }
 
-std::array<double, 6> singular_function(const SingularCorner& corner, const core::Vec2& p) {
+namespace {
+// r and theta of p about the corner, theta on the branch of singular_function.
+std::pair<double, double> polar_about(const SingularCorner& corner, const core::Vec2& p) {
   const core::Vec2 q = p - corner.at;
-  const double r = q.norm();
-  if (!(r > 0.0)) return {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
   double theta = std::atan2(cross(corner.first, q), corner.first.dot(q));
   if (theta < -0.5 * (2.0 * kPi - corner.omega)) theta += 2.0 * kPi;
+  return {q.norm(), theta};
+}
+}  // namespace
+
+std::array<double, 6> singular_function(const SingularCorner& corner, const core::Vec2& p) {
+  const auto [r, theta] = polar_about(corner, p);
+  if (!(r > 0.0)) return {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
   const double lam = corner.lambda;
   using C = std::complex<double>;
   // f(z) = z'^lam, z' = e^(-i phi) (z - corner); f' and f'' in z = x + i y.
@@ -81,6 +88,38 @@ std::array<double, 6> singular_function(const SingularCorner& corner, const core
   const C f2 = lam * (lam - 1.0) * std::polar(std::pow(r, lam - 2.0), (lam - 2.0) * theta) * rot * rot;
   if (corner.sine) return {f.imag(), f1.imag(), f1.real(), f2.imag(), f2.real(), -f2.imag()};
   return {f.real(), f1.real(), -f1.imag(), f2.real(), -f2.imag(), -f2.real()};
+}
+
+double singular_remainder(const SingularCorner& corner, const core::Vec2& centre, const core::Vec2& p, int degree) {
+  using C = std::complex<double>;
+  const auto [rc, thc] = polar_about(corner, centre);
+  const auto [rp, thp] = polar_about(corner, p);
+  const double lam = corner.lambda;
+  const C rot(corner.first.x(), -corner.first.y());
+  const C wc = rot * C(centre.x() - corner.at.x(), centre.y() - corner.at.y());
+  const C t = rot * C(p.x() - centre.x(), p.y() - centre.y()) / wc;
+  const C fc = std::polar(std::pow(rc, lam), lam * thc);
+  // f(p) = f(c) (1 + t)^lam on the branch through c: the binomial series, whose terms past
+  // `degree` are the remainder (summed directly, so no cancellation near the centre); far
+  // from it, or across the branch's sheets (the faces of a slit), f(p) less the terms.
+  C sum(0.0, 0.0), term(1.0, 0.0);
+  const bool series = std::abs(t) < 0.5 && std::abs(thp - thc) < 0.5 * kPi;
+  for (int k = 0; k <= degree; ++k) {
+    if (!series) sum += term;
+    term *= t * ((lam - k) / (k + 1));
+  }
+  C rem;
+  if (series) {
+    for (int k = degree + 1; k < degree + 200; ++k) {
+      sum += term;
+      if (std::abs(term) <= 1e-17 * std::abs(sum)) break;
+      term *= t * ((lam - k) / (k + 1));
+    }
+    rem = fc * sum;
+  } else {
+    rem = std::polar(std::pow(rp, lam), lam * thp) - fc * sum;
+  }
+  return corner.sine ? rem.imag() : rem.real();
 }
 
 bool enrich_weights(ShapeWeights& w, const std::vector<core::Vec2>& points, const core::Metric2& metric, int m, double width,
@@ -95,21 +134,19 @@ bool enrich_weights(ShapeWeights& w, const std::vector<core::Vec2>& points, cons
     dmax = std::max(dmax, xi[static_cast<std::size_t>(j)].norm());
   }
   const FitWeight weight(dmax, width);
-  // The corners' functions at the nodes, less their value at the centre and scaled to a
-  // largest deviation of 1 (the columns then compare with the monomials in xi).
+  // The corners' functions at the nodes less their Taylor polynomials of the basis's degree
+  // at the centre (the same span with the monomials, but computed without cancellation where
+  // the function is nearly a polynomial on the stencil, and with no value or derivative at
+  // the centre), scaled to a largest value of 1.
+  const int degree = m == 6 ? 2 : m == 10 ? 3 : 4;
   Eigen::MatrixXd s(n, k);
-  std::vector<std::array<double, 6>> at_centre(static_cast<std::size_t>(k));
-  std::vector<double> scale(static_cast<std::size_t>(k));
   for (int q = 0; q < k; ++q) {
-    at_centre[static_cast<std::size_t>(q)] = singular_function(*corners[static_cast<std::size_t>(q)], points[0]);
     double largest = 0.0;
     for (int j = 0; j < n; ++j) {
-      s(j, q) = singular_function(*corners[static_cast<std::size_t>(q)], points[static_cast<std::size_t>(j)])[0] -
-                at_centre[static_cast<std::size_t>(q)][0];
+      s(j, q) = singular_remainder(*corners[static_cast<std::size_t>(q)], points[0], points[static_cast<std::size_t>(j)], degree);
       largest = std::max(largest, std::abs(s(j, q)));
     }
     if (!(largest > 0.0) || !std::isfinite(largest)) return false;
-    scale[static_cast<std::size_t>(q)] = largest;
     s.col(q) /= largest;
   }
   Eigen::MatrixXd B(n, m + k);
@@ -130,14 +167,8 @@ bool enrich_weights(ShapeWeights& w, const std::vector<core::Vec2>& points, cons
   if (qr.rank() < m + k) return false;
   const Eigen::MatrixXd coefficients = qr.solve(Eigen::MatrixXd(sqrt_w.asDiagonal()));  // (m + k) x n
   if (!coefficients.allFinite()) return false;
-  // The polynomial's derivatives at the centre (as wls_weights), plus each function's
-  // derivatives there times its coefficient.
+  // The derivatives at the centre are the polynomial's (the remainders have none there).
   Eigen::Matrix<double, kDerivatives, Eigen::Dynamic> out = centre_derivatives(coefficients.topRows(m), L);
-  for (int q = 0; q < k; ++q) {
-    const Eigen::RowVectorXd cq = coefficients.row(m + q) / scale[static_cast<std::size_t>(q)];
-    const auto& ds = at_centre[static_cast<std::size_t>(q)];
-    for (int d = 1; d < kDerivatives; ++d) out.row(d) += ds[static_cast<std::size_t>(d)] * cq;
-  }
   if (!out.allFinite()) return false;
   w.weights = std::move(out);
   return true;

@@ -45,6 +45,11 @@ std::vector<SingularCorner> singular_corners(const core::PointCloud& cloud, cons
 // in [-(2 pi - omega) / 2, omega + (2 pi - omega) / 2), the branch cut outside the domain.
 std::array<double, 6> singular_function(const SingularCorner& corner, const core::Vec2& p);
 
+// The corner's function at p less its Taylor polynomial of the given degree about centre
+// (centre not at the corner): near the centre the tail of the binomial series, summed
+// directly.
+double singular_remainder(const SingularCorner& corner, const core::Vec2& centre, const core::Vec2& p, int degree);
+
 // The weights of wls_weights (quadratic, cubic or quartic basis in xi = M^(1/2) (x - x0),
 // the same Gaussian weight of width `width`, the node weights) with the corners' functions
 // added to the basis. Returns false (w unchanged) when the enriched fit is rank deficient.

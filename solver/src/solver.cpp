@@ -336,21 +336,15 @@ class Assembly {
     s.singular_corners = corners.size();
   }
 
-  // Node i's fit with the singular functions of the corners within their radius of it: the
-  // rows are then exact for them.
-  void enrich_at(int i) {
+  // The corners within whose radius node i lies: its fits take their singular functions
+  // too, and are then exact for them.
+  std::vector<const detail::SingularCorner*> corners_near(int i) const {
     std::vector<const detail::SingularCorner*> near;
     for (const detail::SingularCorner& c : corners) {
       const double r = (in_frame(i, i) - c.at).norm();
       if (r > 0.0 && r <= c.radius) near.push_back(&c);
     }
-    if (near.empty()) return;
-    std::vector<Vec2> pts;
-    pts.reserve(stencils[i].size());
-    for (int j : stencils[i]) pts.push_back(in_frame(i, j));
-    const std::optional<core::Metric2> metric = frame_metric(i, chosen_fit[i].first);
-    if (!metric) return;
-    if (detail::enrich_weights(weights[i], pts, *metric, m, chosen_fit[i].second, area_weights_of(i), near)) enriched[i] = 1;
+    return near;
   }
 
   // Flux conditions (Neumann, Robin) get a ghost node one metric unit outside along the
@@ -655,7 +649,9 @@ class Assembly {
     ShapeWeights best;
     std::vector<int> best_stencil;
     std::pair<int, double> best_fit{0, 0.0};  // the chosen fit's frame and weight width
-    double best_centre = -INFINITY;
+    double best_centre = -INFINITY, best_key = -INFINITY;
+    bool best_enriched = false;
+    const std::vector<const detail::SingularCorner*> near = corners_near(i);
     bool done = false;
     // Attempts: the node's metric at growing sizes; then, for a node whose metric does not
     // match its neighbourhood, the isotropic metric of its actual spacing (the distance to
@@ -696,8 +692,16 @@ class Assembly {
           // is found afterwards where it can be the largest (exact_max_condition).
           ShapeWeights w = wls_weights(pts, metric, m, width, options.max_condition, areas);
           if (!w.full_rank || w.condition > options.max_condition) break;  // enlarge instead
+          // Near a singular corner the candidate is the enriched fit. Its centre must be
+          // positive and within a factor 2 of the polynomial fit's: where the singular
+          // function is nearly a polynomial on the stencil, exactness for it can move the
+          // weights far (measured: centre ratios from -7.6 to 6.4 at r >= 0.3 on an adapted cloud,
+          // 0.76-1.19 next to the corner) and leave a weak row; a larger stencil then holds it.
+          const double poly_centre = laplace_centre(w);
+          const bool with_corners = !near.empty() && detail::enrich_weights(w, pts, metric, m, width, areas, near);
           const double centre = laplace_centre(w);
-          if (centre > 0.0) {
+          const double ratio = with_corners && poly_centre > 0.0 ? centre / poly_centre : 1.0;
+          if (centre > 0.0 && ratio >= 0.5 && ratio <= 2.0) {
             double bound = 0.0;
             for (std::size_t j = 1; j < pts.size(); ++j)
               bound += std::abs(w.weights(kDxx, static_cast<int>(j)) + w.weights(kDyy, static_cast<int>(j))) * distance_power[j];
@@ -707,13 +711,17 @@ class Assembly {
               best = std::move(w);
               best_stencil = stencils[i];
               best_fit = {frame, width};
+              best_enriched = with_corners;
             }
             positive = true;
-          } else if (!positive && centre > best_centre) {
+          } else if (const double key = centre > 0.0 ? std::min(ratio, 1.0 / ratio) : centre; !positive && key > best_key) {
+            // None accepted yet: the largest centre, or a positive one nearest the polynomial's.
+            best_key = key;
             best_centre = centre;
             best = std::move(w);
             best_stencil = stencils[i];
             best_fit = {frame, width};
+            best_enriched = with_corners;
           }
         }
         if (positive) {
@@ -733,7 +741,7 @@ class Assembly {
       weights[i] = std::move(best);
       stencils[i] = std::move(best_stencil);
       chosen_fit[i] = best_fit;
-      enrich_at(i);
+      enriched[i] = best_enriched ? 1 : 0;
     }
   }
 

@@ -189,19 +189,40 @@ TEST(SolverLeastSquares, AutoChoosesLeastSquaresWhereThereIsConvection) {
   }
 }
 
-// corner_singularities: enrich on the slit (u = r^(1/2) sin(theta / 2), exactly the tip's
+// Corner enrichment (the default) on the slit (u = r^(1/2) sin(theta / 2), exactly the tip's
 // singular function): the rows near the tip fit it, and the max error falls from the
-// tip's O(h^(1/2)) to that of the smooth part.
+// tip's O(h^(1/2)) (corner_singularities: none) to that of the smooth part.
 TEST(SolverCorners, EnrichingTheRowsAtTheSlitsTipRemovesItsError) {
   const std::string slit = slurp(test::source_path("cases/benchmarks/slit.yaml"));
-  const SolveRun plain = run_text(slit, "slit-plain");
-  const SolveRun enriched = run_text(with_solver(slit, "{corner_singularities: enrich}"), "slit-enriched");
+  const SolveRun plain = run_text(with_solver(slit, "{corner_singularities: none}"), "slit-plain");
+  const SolveRun enriched = run_text(slit, "slit-enriched");
   ASSERT_TRUE(enriched.summary.converged) << enriched.summary.message;
   EXPECT_EQ(plain.summary.singular_corners, 0u);
   EXPECT_EQ(enriched.summary.singular_corners, 1u);
   EXPECT_GT(enriched.summary.enriched_rows, enriched.nodes / 10);
   EXPECT_GT(plain.errors.max_abs, 1e-2);
   EXPECT_LT(enriched.errors.max_abs, 1e-2 * plain.errors.max_abs);
+}
+
+// A singular solution with a smooth part, u = r^(2/3) sin(2 theta / 3) + exp(x + y) on the
+// L-shape: the enriched rows must stay consistent for the smooth part too (the fit is exact
+// for the corner's function, not for u), so the max error falls at second order on uniform
+// clouds (without enrichment: about h^(2/3)).
+TEST(SolverCorners, ASingularSolutionWithASmoothPartConvergesAtSecondOrder) {
+  std::string t = slurp(test::source_path("cases/benchmarks/lshape.yaml"));
+  t.replace(t.find("source: \"0\""), 11, "source: \"-2*exp(x+y)\"");
+  const std::string angle = "atan2(y, x) + 2*pi : atan2(y, x)))";
+  t.insert(t.find(angle) + angle.size(), " + exp(x+y)");
+  std::vector<SolveRun> runs;
+  for (const char* h : {"h: 0.1", "h: 0.05", "h: 0.025"}) {
+    std::string u = t;
+    u.replace(u.find("h: 0.1"), 6, h);
+    runs.push_back(run_text(u, "lshape-smooth"));
+    ASSERT_TRUE(runs.back().summary.converged) << runs.back().summary.message;
+    EXPECT_GT(runs.back().summary.enriched_rows, 0u);
+  }
+  EXPECT_GE(fitted_order(runs), 1.8);
+  EXPECT_LT(runs.back().errors.max_abs, 3e-5);
 }
 
 TEST(SolverLeastSquares, RefusesAClosedSurfaceWhoseMeanIsFixed) {

@@ -93,12 +93,14 @@ solver::Problem make_problem(const Case& c) {
   const double step = 1e-3 * c.size();
   const auto exact = spec.exact;
   const solver::ScalarFunction k = p.diffusion;
-  // k du/dn of the exact solution, by fourth-order central differences.
+  // k du/dn of the exact solution, by fourth-order one-sided differences along the inward
+  // normal: the expression is only evaluated inside the domain (an exact solution may be
+  // undefined outside it, x^0.6 beyond x = 0, or have its branch cut on the boundary, as the
+  // angle of a re-entrant corner's function does).
   auto flux = [exact, k, step](const core::Vec2& x, const core::Vec2& n) {
-    auto u = [&](double dx, double dy) { return (*exact)(x.x() + dx, x.y() + dy); };
-    const double ux = (-u(2 * step, 0) + 8 * u(step, 0) - 8 * u(-step, 0) + u(-2 * step, 0)) / (12 * step);
-    const double uy = (-u(0, 2 * step) + 8 * u(0, step) - 8 * u(0, -step) + u(0, -2 * step)) / (12 * step);
-    return k(x) * (ux * n.x() + uy * n.y());
+    auto u = [&](double t) { return (*exact)(x.x() - t * n.x(), x.y() - t * n.y()); };
+    const double inward = (-25 * u(0) + 48 * u(step) - 36 * u(2 * step) + 16 * u(3 * step) - 3 * u(4 * step)) / (12 * step);
+    return -k(x) * inward;
   };
   for (const auto& bc : spec.boundary) {
     solver::CurveCondition cond;

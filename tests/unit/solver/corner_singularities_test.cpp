@@ -43,7 +43,7 @@ TEST(CornerSingularities, TheLShapesReentrantCornerIsTheOnlySingularOne) {
   EXPECT_NEAR(corners[0].omega, 1.5 * kPi, 1e-12);
   EXPECT_NEAR(corners[0].lambda, 2.0 / 3.0, 1e-12);
   EXPECT_TRUE(corners[0].sine);
-  EXPECT_NEAR(corners[0].radius, 0.5, 1e-12);
+  EXPECT_NEAR(corners[0].radius, 1.0, 1e-12);  // the distance to the next control node
   // Flux on both edges: the same exponent, the cosine; one of each: pi / (2 omega), and the
   // convex corners between a Dirichlet and a flux edge (lambda = 1) stay regular.
   std::vector<EdgeCondition> mixed = dirichlet;
@@ -95,15 +95,21 @@ TEST(CornerSingularities, TheFunctionsVanishOrAreFluxFreeOnTheirEdgesAndAreHarmo
   }
 }
 
-// A fit enriched with the slit's function reproduces the derivatives of smooth + c s at a
-// node next to the tip, where the polynomial fit alone is off by O(1).
-TEST(CornerSingularities, TheEnrichedFitIsExactForTheSingularFunctionPlusAQuadratic) {
+// The tip of a slit along the positive x axis, Dirichlet on both faces.
+SingularCorner slit_tip() {
   SingularCorner c;
   c.at = core::Vec2(0, 0);
   c.first = core::Vec2(1, 0);
   c.omega = 2 * kPi;
   c.lambda = 0.5;
-  c.radius = 0.5;
+  c.radius = 1.0;
+  return c;
+}
+
+// A fit enriched with the slit's function reproduces the derivatives of smooth + c s at a
+// node next to the tip, where the polynomial fit alone is off by O(1).
+TEST(CornerSingularities, TheEnrichedFitIsExactForTheSingularFunctionPlusAQuadratic) {
+  const SingularCorner c = slit_tip();
   std::mt19937 rng(3);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   const core::Vec2 x0(-0.02, 0.015);
@@ -134,6 +140,53 @@ TEST(CornerSingularities, TheEnrichedFitIsExactForTheSingularFunctionPlusAQuadra
     EXPECT_GT(std::abs(lap_plain), 1e-2) << m;
     EXPECT_NEAR(dx, 2.0 + 3.0 * x0.y() + 2.5 * s[1], 1e-7 * std::abs(s[1])) << m;
   }
+}
+
+// The remainder after the Taylor polynomial of degree p at a centre: f less the terms built
+// from singular_function's derivatives (p = 2, away from the centre, where the difference is
+// accurate), O(|x - c|^(p+1)) towards the centre, continuous where the series takes over
+// (|t| = 1/2), and on the slit's other face taken on that face's sheet.
+TEST(CornerSingularities, TheRemainderIsTheFunctionLessItsTaylorPolynomial) {
+  const SingularCorner c = slit_tip();
+  const core::Vec2 x0(-0.3, 0.2);
+  const auto s0 = singular_function(c, x0);
+  const auto taylor2 = [&](const core::Vec2& p) {
+    const double dx = p.x() - x0.x(), dy = p.y() - x0.y();
+    return s0[0] + s0[1] * dx + s0[2] * dy + 0.5 * s0[3] * dx * dx + s0[4] * dx * dy + 0.5 * s0[5] * dy * dy;
+  };
+  const double r0 = x0.norm();
+  for (double a : {0.0, 1.0, 2.0, 4.0}) {
+    const core::Vec2 dir(std::cos(a), std::sin(a));
+    // Far (|t| = 0.6 and 0.3): the direct difference.
+    for (double t : {0.6, 0.3}) {
+      const core::Vec2 p = x0 + t * r0 * dir;
+      if (p.y() * x0.y() < 0 && p.x() > 0) continue;  // across the slit
+      EXPECT_NEAR(singular_remainder(c, x0, p, 2), singular_function(c, p)[0] - taylor2(p), 1e-12) << a << " " << t;
+    }
+    // Either side of |t| = 1/2, where the series takes over: continuous.
+    const double below = singular_remainder(c, x0, x0 + 0.5 * (1 - 1e-12) * r0 * dir, 4);
+    const double above = singular_remainder(c, x0, x0 + 0.5 * (1 + 1e-12) * r0 * dir, 4);
+    EXPECT_NEAR(below, above, 1e-9 * std::abs(below)) << a;
+    // Towards the centre the remainder of degree p falls as the distance^(p+1).
+    for (int p : {2, 4}) {
+      const double e1 = std::abs(singular_remainder(c, x0, x0 + 1e-2 * dir, p));
+      const double e2 = std::abs(singular_remainder(c, x0, x0 + 1e-3 * dir, p));
+      EXPECT_NEAR(std::log10(e1 / e2), p + 1.0, 0.05) << a << " " << p;
+      EXPECT_GT(e2, 0.0);
+    }
+  }
+  // Just below the slit's face x > 0, from a centre just above it: the function's own value
+  // there (theta near 2 pi), not the continuation across the face.
+  const core::Vec2 above_face(0.2, 1e-3), below_face(0.2, -1e-3);
+  EXPECT_NEAR(
+      singular_remainder(c, above_face, below_face, 2) + 0.0,
+      singular_function(c, below_face)[0] -
+          [&] {
+            const auto d = singular_function(c, above_face);
+            const double dy = below_face.y() - above_face.y();
+            return d[0] + d[2] * dy + 0.5 * d[5] * dy * dy;
+          }(),
+      1e-12);
 }
 
 }  // namespace

@@ -75,10 +75,9 @@ struct SolverOptions {
   // At the corners of a flat domain whose leading singular exponent is below 2 and not an
   // integer (re-entrant corners, cracks, obtuse corners between Dirichlet edges, ...), the
   // rows whose stencils reach the corner fit the singular function r^lambda sin/cos(lambda
-  // theta) besides the polynomial basis (docs/solver.md, "Corner singularities"). Opt-in
-  // (`solver.corner_singularities: enrich`) until the estimate's single-level spikes with it
-  // are understood.
-  bool corner_singularities = false;
+  // theta) besides the polynomial basis (docs/solver.md, "Corner singularities"); the default
+  // (`solver.corner_singularities: none` turns it off).
+  bool corner_singularities = true;
   // Iterative solvers (Eigen's and PETSc's): relative residual and iteration cap.
   double tolerance = 1e-10;
   int max_iterations = 5000;
