@@ -5,6 +5,7 @@
 #include <cmath>
 #include <complex>
 #include <numbers>
+#include <optional>
 
 namespace mfp::solver::detail {
 
@@ -61,6 +62,7 @@ std::vector<SingularCorner> singular_corners(const core::PointCloud& cloud, cons
     }
     if (!std::isfinite(nearest) || !(nearest > 0.0)) continue;
     k.radius = nearest;
+    k.node = static_cast<int>(c);
     out.push_back(k);
   }
   return out;
@@ -93,7 +95,13 @@ std::array<double, 6> singular_function(const SingularCorner& corner, const core
 double singular_remainder(const SingularCorner& corner, const core::Vec2& centre, const core::Vec2& p, int degree) {
   using C = std::complex<double>;
   const auto [rc, thc] = polar_about(corner, centre);
-  const auto [rp, thp] = polar_about(corner, p);
+  auto [rp, thp] = polar_about(corner, p);
+  // A point outside the corner's sector (a flux node's ghost) takes the branch continued
+  // from the centre: a ghost next to the corner can fall on the cut itself (the L-shape's
+  // first flux node's ghost at theta = -pi/4).
+  if (thp < 0.0 || thp > corner.omega)
+    for (double shifted : {thp - 2.0 * kPi, thp + 2.0 * kPi})
+      if (std::abs(shifted - thc) < std::abs(thp - thc)) thp = shifted;
   const double lam = corner.lambda;
   const C rot(corner.first.x(), -corner.first.y());
   const C wc = rot * C(centre.x() - corner.at.x(), centre.y() - corner.at.y());
@@ -122,11 +130,21 @@ double singular_remainder(const SingularCorner& corner, const core::Vec2& centre
   return corner.sine ? rem.imag() : rem.real();
 }
 
-bool enrich_weights(ShapeWeights& w, const std::vector<core::Vec2>& points, const core::Metric2& metric, int m, double width,
-                    const std::vector<double>& node_weights, const std::vector<const SingularCorner*>& corners) {
-  const int n = static_cast<int>(points.size()), k = static_cast<int>(corners.size());
-  if (k == 0 || n < m + k) return false;
-  const Eigen::Matrix2d L = metric.sqrt().matrix();
+namespace {
+// The weighted least-squares fit over the points of the basis's m monomials in
+// xi = M^(1/2) (x - x0) plus the columns of S (each scaled here to a largest value of 1),
+// with wls_weights' Gaussian weight of width `width` and the node weights: the map from the
+// nodes' values to the coefficients, (m + k) x n, the extra columns' coefficients per unit
+// of their scaled values; none when rank deficient or not finite.
+std::optional<Eigen::MatrixXd> fit_with_columns(const std::vector<core::Vec2>& points, const Eigen::Matrix2d& L, int m, double width,
+                                                const std::vector<double>& node_weights, Eigen::MatrixXd S) {
+  const int n = static_cast<int>(points.size()), k = static_cast<int>(S.cols());
+  if (n < m + k) return std::nullopt;
+  for (int q = 0; q < k; ++q) {
+    const double largest = S.col(q).cwiseAbs().maxCoeff();
+    if (!(largest > 0.0) || !std::isfinite(largest)) return std::nullopt;
+    S.col(q) /= largest;
+  }
   std::vector<Eigen::Vector2d> xi(static_cast<std::size_t>(n));
   double dmax = 0.0;
   for (int j = 0; j < n; ++j) {
@@ -134,43 +152,63 @@ bool enrich_weights(ShapeWeights& w, const std::vector<core::Vec2>& points, cons
     dmax = std::max(dmax, xi[static_cast<std::size_t>(j)].norm());
   }
   const FitWeight weight(dmax, width);
-  // The corners' functions at the nodes less their Taylor polynomials of the basis's degree
-  // at the centre (the same span with the monomials, but computed without cancellation where
-  // the function is nearly a polynomial on the stencil, and with no value or derivative at
-  // the centre), scaled to a largest value of 1.
-  const int degree = m == 6 ? 2 : m == 10 ? 3 : 4;
-  Eigen::MatrixXd s(n, k);
-  for (int q = 0; q < k; ++q) {
-    double largest = 0.0;
-    for (int j = 0; j < n; ++j) {
-      s(j, q) = singular_remainder(*corners[static_cast<std::size_t>(q)], points[0], points[static_cast<std::size_t>(j)], degree);
-      largest = std::max(largest, std::abs(s(j, q)));
-    }
-    if (!(largest > 0.0) || !std::isfinite(largest)) return false;
-    s.col(q) /= largest;
-  }
   Eigen::MatrixXd B(n, m + k);
   Eigen::VectorXd sqrt_w(n);
   for (int j = 0; j < n; ++j) {
-    const double x = xi[static_cast<std::size_t>(j)].x(), y = xi[static_cast<std::size_t>(j)].y(),
-                 d = xi[static_cast<std::size_t>(j)].norm();
-    double wj = weight(d);
+    const Eigen::Vector2d& x = xi[static_cast<std::size_t>(j)];
+    double wj = weight(x.norm());
     if (!node_weights.empty()) wj *= node_weights[static_cast<std::size_t>(j)];
     sqrt_w(j) = std::sqrt(wj);
     double row[15];
-    monomials(x, y, row);
+    monomials(x.x(), x.y(), row);
     for (int a = 0; a < m; ++a) B(j, a) = sqrt_w(j) * row[a];
-    for (int q = 0; q < k; ++q) B(j, m + q) = sqrt_w(j) * s(j, q);
+    for (int q = 0; q < k; ++q) B(j, m + q) = sqrt_w(j) * S(j, q);
   }
   Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(B);
   qr.setThreshold(1e-12);
-  if (qr.rank() < m + k) return false;
-  const Eigen::MatrixXd coefficients = qr.solve(Eigen::MatrixXd(sqrt_w.asDiagonal()));  // (m + k) x n
-  if (!coefficients.allFinite()) return false;
+  if (qr.rank() < m + k) return std::nullopt;
+  Eigen::MatrixXd coefficients = qr.solve(Eigen::MatrixXd(sqrt_w.asDiagonal()));
+  if (!coefficients.allFinite()) return std::nullopt;
+  return coefficients;
+}
+}  // namespace
+
+bool enrich_weights(ShapeWeights& w, const std::vector<core::Vec2>& points, const core::Metric2& metric, int m, double width,
+                    const std::vector<double>& node_weights, const std::vector<const SingularCorner*>& corners) {
+  const int n = static_cast<int>(points.size()), k = static_cast<int>(corners.size());
+  if (k == 0) return false;
+  // The corners' functions at the nodes less their Taylor polynomials of the basis's degree
+  // at the centre (the same span with the monomials, but computed without cancellation where
+  // the function is nearly a polynomial on the stencil, and with no value or derivative at
+  // the centre).
+  const int degree = m == 6 ? 2 : m == 10 ? 3 : 4;
+  Eigen::MatrixXd S(n, k);
+  for (int q = 0; q < k; ++q)
+    for (int j = 0; j < n; ++j)
+      S(j, q) = singular_remainder(*corners[static_cast<std::size_t>(q)], points[0], points[static_cast<std::size_t>(j)], degree);
+  const Eigen::Matrix2d L = metric.sqrt().matrix();
+  const std::optional<Eigen::MatrixXd> coefficients = fit_with_columns(points, L, m, width, node_weights, std::move(S));
+  if (!coefficients) return false;
   // The derivatives at the centre are the polynomial's (the remainders have none there).
-  Eigen::Matrix<double, kDerivatives, Eigen::Dynamic> out = centre_derivatives(coefficients.topRows(m), L);
+  Eigen::Matrix<double, kDerivatives, Eigen::Dynamic> out = centre_derivatives(coefficients->topRows(m), L);
   if (!out.allFinite()) return false;
   w.weights = std::move(out);
+  return true;
+}
+
+bool corner_value_weights(ShapeWeights& w, const std::vector<core::Vec2>& points, const core::Metric2& metric, int m, double width,
+                          const SingularCorner& corner) {
+  const int n = static_cast<int>(points.size());
+  if (n < m + 2) return false;
+  Eigen::MatrixXd S(n, 1);
+  for (int j = 0; j < n; ++j) S(j, 0) = singular_function(corner, points[static_cast<std::size_t>(j)])[0];
+  const std::optional<Eigen::MatrixXd> coefficients = fit_with_columns(points, metric.sqrt().matrix(), m, width, {}, std::move(S));
+  if (!coefficients) return false;
+  // The fit's value at the corner is its constant term (every other basis function is 0 there).
+  w.weights = Eigen::Matrix<double, kDerivatives, Eigen::Dynamic>::Zero(kDerivatives, n);
+  w.weights.row(kValue) = coefficients->row(0);
+  w.full_rank = true;
+  w.condition = 1.0;
   return true;
 }
 

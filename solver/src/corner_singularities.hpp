@@ -33,6 +33,7 @@ struct SingularCorner {
   // control node along the boundary either way (the singular expansion's reach is set by
   // the next corner or curve end).
   double radius = 0.0;
+  int node = -1;  // the corner's control node in the cloud
 };
 
 // The corners of a flat cloud (its control nodes with one boundary segment in and one out)
@@ -55,5 +56,12 @@ double singular_remainder(const SingularCorner& corner, const core::Vec2& centre
 // added to the basis. Returns false (w unchanged) when the enriched fit is rank deficient.
 bool enrich_weights(ShapeWeights& w, const std::vector<core::Vec2>& points, const core::Metric2& metric, int basis_size, double width,
                     const std::vector<double>& node_weights, const std::vector<const SingularCorner*>& corners);
+
+// The weights of the value at points[0], the corner's own node, of the fit of the basis plus
+// the corner's function (zero at the corner) over the points: the corner node's row
+// u_0 = sum_j w_j u_j where a flux condition meets a singular corner (neither the PDE nor a
+// normal derivative is defined there). False (w unchanged) when the fit is rank deficient.
+bool corner_value_weights(ShapeWeights& w, const std::vector<core::Vec2>& points, const core::Metric2& metric, int basis_size, double width,
+                          const SingularCorner& corner);
 
 }  // namespace mfp::solver::detail

@@ -265,8 +265,9 @@ NodeData sample_problem(const core::PointCloud& cloud, const Problem& problem, c
 struct System {
   Eigen::SparseMatrix<double> A;
   Eigen::VectorXd rhs, scale;
-  std::vector<char> fixed;   // Dirichlet rows (u_i = g_i)
-  std::vector<char> failed;  // rows whose stencil stayed rank deficient (left empty)
+  std::vector<char> fixed;         // Dirichlet rows (u_i = g_i)
+  std::vector<char> failed;        // rows whose stencil stayed rank deficient (left empty)
+  std::vector<char> corner_value;  // a flux corner's row u_0 = its fit's value (no PDE there)
   int n_nodes = 0, n_unknowns = 0;
   // The rows this process assembled (all of them in one process; the others are empty).
   detail::Partition part;
@@ -334,6 +335,11 @@ class Assembly {
     }
     corners = detail::singular_corners(cloud, by_curve);
     s.singular_corners = corners.size();
+    // A flux condition at a singular corner's own node: neither the PDE nor the normal
+    // derivative exists there; the node's row is the enriched fit's value of its neighbours.
+    corner_of.assign(n_nodes, nullptr);
+    for (const detail::SingularCorner& c : corners)
+      if (d.bc[c.node] == NodeBc::Neumann || d.bc[c.node] == NodeBc::Robin) corner_of[c.node] = &c;
   }
 
   // The corners within whose radius node i lies: its fits take their singular functions
@@ -353,7 +359,7 @@ class Assembly {
   void add_ghosts() {
     ghost_of.assign(n_nodes, -1);
     for (int i = 0; i < n_nodes; ++i) {
-      if (d.bc[i] == NodeBc::Neumann || d.bc[i] == NodeBc::Robin) {
+      if ((d.bc[i] == NodeBc::Neumann || d.bc[i] == NodeBc::Robin) && !at_flux_corner(i)) {
         // On a surface the ghost stands in its node's tangent plane (only its node's stencil
         // takes it), along the conormal.
         const Vec2 nrm = normal_of(i);
@@ -474,6 +480,7 @@ class Assembly {
     sys.part = part;
     sys.fixed.assign(n_unknowns, 0);
     sys.failed.assign(n_unknowns, 0);
+    sys.corner_value.assign(n_unknowns, 0);
     sys.scale = Eigen::VectorXd::Ones(n_unknowns);
     rows.assign(n_unknowns, {});
     rhs = Eigen::VectorXd(n_unknowns);
@@ -518,6 +525,14 @@ class Assembly {
         return v;
       };
       const bool dirichlet = d.bc[i] == NodeBc::Dirichlet;
+      if (at_flux_corner(i)) {
+        // u_0 - sum_j w_j u_j = 0: the fit's value (docs/solver.md, "Corner singularities").
+        for (int j = 0; j < n; ++j) coef[j] = -W(kValue, j);
+        coef[0] += 1.0;
+        store(i, st, coef, 0.0);
+        sys.corner_value[i] = 1;
+        return;
+      }
       if (!dirichlet) {
         // The PDE, at interior nodes and at nodes with a flux condition.
         const double kx = apply(kDx, k_all), ky = apply(kDy, k_all);
@@ -638,6 +653,23 @@ class Assembly {
   // A PDE row needs a positive centre weight of -Laplace; where an irregular stencil gives a
   // non-positive one, the weight is widened (0.15, 0.3, 0.5 dm) and then the stencil enlarged.
   void choose_weights_at(int i) {
+    if (at_flux_corner(i)) {
+      // The value of the enriched fit over the corner's neighbours; the stencil enlarged
+      // while that fit is rank deficient.
+      int size = options.stencil_size;
+      for (int attempt = 0; attempt < 4; ++attempt, size = (3 * size + 1) / 2) {
+        stencils[i] = stencil_of(i, size, builder->metric(i));
+        std::vector<Vec2> pts;
+        for (int j : stencils[i]) pts.push_back(in_frame(i, j));
+        if (detail::corner_value_weights(weights[i], pts, builder->metric(i), m, 0.3, *corner_of[i])) {
+          enriched[i] = 1;
+          return;
+        }
+        enlarged[i] = 1;
+      }
+      weights[i] = ShapeWeights();  // reported as rank deficient
+      return;
+    }
     if (d.bc[i] == NodeBc::Dirichlet) {
       // A Dirichlet row is u_i = g_i: no derivative weights are needed.
       weights[i].weights = Eigen::Matrix<double, kDerivatives, Eigen::Dynamic>::Zero(kDerivatives, 1);
@@ -811,10 +843,12 @@ class Assembly {
   std::vector<ShapeWeights> weights;  // a node's, while its rows are assembled
   std::vector<char> enlarged, repaired, full_rank;
   std::vector<double> condition;
-  std::vector<char> condition_bounded;             // condition[i] is a bound only (ShapeWeights)
-  std::vector<std::pair<int, double>> chosen_fit;  // per row: the chosen fit's frame and weight width
-  std::vector<detail::SingularCorner> corners;     // whose functions the fits near them add
-  std::vector<char> enriched;                      // rows whose fit has them
+  std::vector<char> condition_bounded;                   // condition[i] is a bound only (ShapeWeights)
+  std::vector<std::pair<int, double>> chosen_fit;        // per row: the chosen fit's frame and weight width
+  std::vector<detail::SingularCorner> corners;           // whose functions the fits near them add
+  std::vector<char> enriched;                            // rows whose fit has them
+  std::vector<const detail::SingularCorner*> corner_of;  // per node: the singular corner whose flux node it is
+  bool at_flux_corner(int i) const { return !corner_of.empty() && corner_of[i] != nullptr; }
   // The rows being assembled (begin_rows .. finish_rows).
   std::vector<std::vector<std::pair<int, double>>> rows;
   Eigen::VectorXd rhs;
@@ -1029,7 +1063,8 @@ EstimatedSolution solve_and_estimate(const core::PointCloud& cloud, const Proble
       continue;
     }
     b(r) = defect(r) / sys3.scale(r) * sys.scale(r);
-    if (r < sys.n_nodes) out.defect[r] = defect(r) / sys3.scale(r);
+    // A flux corner's value row has no PDE defect (for the metric it takes its neighbours').
+    if (r < sys.n_nodes) out.defect[r] = sys.corner_value[r] ? std::numeric_limits<double>::quiet_NaN() : defect(r) / sys3.scale(r);
   }
   detail::sum_across(out.defect);
   out.rows_skipped =

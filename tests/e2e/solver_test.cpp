@@ -225,6 +225,54 @@ TEST(SolverCorners, ASingularSolutionWithASmoothPartConvergesAtSecondOrder) {
   EXPECT_LT(runs.back().errors.max_abs, 3e-5);
 }
 
+// Flux conditions on both edges of the L-shape's re-entrant corner (u = r^(2/3)
+// cos(2 theta / 3) + x y, its flux data from u) and on one of them (Dirichlet on the other,
+// lambda = 1/3, u = r^(1/3) cos(theta / 3) + x y): the corner's own node has neither a PDE
+// nor a normal derivative, and its row is the enriched fit's value over its neighbours.
+// Second order on uniform clouds; without enrichment the corner's flux row is inconsistent
+// and the error does not fall (measured 1.5e-3 and 2.4e-2 at every adaptive level from 3 on).
+TEST(SolverCorners, AFluxCornersNodeTakesItsFitsValueAndConvergesAtSecondOrder) {
+  const std::string ell = R"(geometry:
+  curves:
+    - {id: a, type: polyline, points: [CURVE_A]}
+    - {id: b, type: polyline, points: [CURVE_B]}
+  loops:
+    - [a, b]
+metric:
+  h: 0.1
+problem:
+  pde: poisson
+  source: "0"
+  exact: "(x^2 + y^2)^(POWER) * cos(LAMBDA * (atan2(y, x) < 0 ? atan2(y, x) + 2*pi : atan2(y, x))) + x*y"
+  boundary:
+    - {curves: [b], type: dirichlet, value: exact}
+    - {curves: [a], type: neumann, value: exact}
+output:
+  dir: out/flux-corner
+)";
+  struct Variant {
+    const char *a, *b, *power, *lambda;
+  };
+  for (const Variant& v : {Variant{"[-1, -1], [0, -1], [0, 0], [1, 0]", "[1, 0], [1, 1], [-1, 1], [-1, -1]", "1/3", "2/3"},
+                           Variant{"[0, 0], [1, 0]", "[1, 0], [1, 1], [-1, 1], [-1, -1], [0, -1], [0, 0]", "1/6", "1/3"}}) {
+    std::string t = ell;
+    for (const auto& [key, value] :
+         std::vector<std::pair<std::string, std::string>>{{"CURVE_A", v.a}, {"CURVE_B", v.b}, {"POWER", v.power}, {"LAMBDA", v.lambda}})
+      t.replace(t.find(key), key.size(), value);
+    std::vector<SolveRun> runs;
+    for (const char* h : {"h: 0.1", "h: 0.05", "h: 0.025"}) {
+      std::string u = t;
+      u.replace(u.find("h: 0.1"), 6, h);
+      runs.push_back(run_text(u, "flux-corner"));
+      ASSERT_TRUE(runs.back().summary.converged) << runs.back().summary.message;
+      EXPECT_EQ(runs.back().summary.singular_corners, 1u) << v.lambda;
+    }
+    EXPECT_GE(fitted_order(runs), 1.8) << v.lambda;
+    const SolveRun plain = run_text(with_solver(t.replace(t.find("h: 0.1"), 6, "h: 0.025"), "{corner_singularities: none}"), "flux-plain");
+    EXPECT_GT(plain.errors.max_abs, 100 * runs.back().errors.max_abs) << v.lambda;
+  }
+}
+
 TEST(SolverLeastSquares, RefusesAClosedSurfaceWhoseMeanIsFixed) {
   const std::string t = slurp(test::source_path("cases/surfaces/sphere.yaml")) + "solver: {collocation: least_squares}\n";
   const auto dir = test::temp_dir("solver-ls-sphere");

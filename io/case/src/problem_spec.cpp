@@ -2,6 +2,7 @@
 #include "mfp/io/case.hpp"
 
 #include <array>
+#include <cmath>
 
 namespace mfp::io {
 
@@ -13,6 +14,27 @@ solver::ScalarFunction wrap(const std::shared_ptr<Expression>& e) {
 }  // namespace
 
 namespace {
+// f'(0) from f on t >= 0: fourth-order one-sided differences at the steps h0 2^-k,
+// k = 0..24, and of those the one that agrees best with the next (the step then resolves f,
+// whose scale near a singular point can be far below h0, and is above the round-off's
+// growth).
+template <class F>
+double one_sided_derivative(const F& f, double h0) {
+  const double f0 = f(0.0);
+  auto difference = [&](double h) { return (-25 * f0 + 48 * f(h) - 36 * f(2 * h) + 16 * f(3 * h) - 3 * f(4 * h)) / (12 * h); };
+  double previous = difference(h0), best = previous, best_gap = INFINITY;
+  for (int k = 1; k <= 24; ++k) {
+    const double next = difference(std::ldexp(h0, -k));
+    const double gap = std::abs(next - previous);
+    if (gap < best_gap) {
+      best_gap = gap;
+      best = next;
+    }
+    previous = next;
+  }
+  return best;
+}
+
 solver::SpaceFunction wrap3(const std::shared_ptr<Expression>& e) {
   if (!e) return {};
   return [e](const core::Vec3& x) { return (*e)(x.x(), x.y(), x.z()); };
@@ -93,14 +115,14 @@ solver::Problem make_problem(const Case& c) {
   const double step = 1e-3 * c.size();
   const auto exact = spec.exact;
   const solver::ScalarFunction k = p.diffusion;
-  // k du/dn of the exact solution, by fourth-order one-sided differences along the inward
-  // normal: the expression is only evaluated inside the domain (an exact solution may be
-  // undefined outside it, x^0.6 beyond x = 0, or have its branch cut on the boundary, as the
-  // angle of a re-entrant corner's function does).
+  // k du/dn of the exact solution, by one-sided differences along the inward normal
+  // (one_sided_derivative): the expression is only evaluated inside the domain (an exact
+  // solution may be undefined outside it, x^0.6 beyond x = 0, or have its branch cut on the
+  // boundary, as the angle of a re-entrant corner's function does), and next to a corner
+  // singularity the step shrinks to the distance from it.
   auto flux = [exact, k, step](const core::Vec2& x, const core::Vec2& n) {
     auto u = [&](double t) { return (*exact)(x.x() - t * n.x(), x.y() - t * n.y()); };
-    const double inward = (-25 * u(0) + 48 * u(step) - 36 * u(2 * step) + 16 * u(3 * step) - 3 * u(4 * step)) / (12 * step);
-    return -k(x) * inward;
+    return -k(x) * one_sided_derivative(u, step);
   };
   for (const auto& bc : spec.boundary) {
     solver::CurveCondition cond;
