@@ -6,6 +6,7 @@ target_link_libraries(mfp_solver_types INTERFACE mfp_core)
 
 find_path(UMFPACK_INCLUDE_DIR umfpack.h PATH_SUFFIXES suitesparse REQUIRED)
 find_library(UMFPACK_LIBRARY umfpack REQUIRED)
+find_library(CHOLMOD_LIBRARY cholmod REQUIRED)
 add_library(mfp_solver
   src/linear_solver.cpp
   src/shape_functions.cpp
@@ -14,7 +15,7 @@ add_library(mfp_solver
   src/source.cpp
   src/stencil.cpp)
 target_include_directories(mfp_solver PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> PRIVATE ${UMFPACK_INCLUDE_DIR})
-target_link_libraries(mfp_solver PUBLIC mfp_solver_types mfp_core PRIVATE OpenMP::OpenMP_CXX nanoflann::nanoflann ${UMFPACK_LIBRARY})
+target_link_libraries(mfp_solver PUBLIC mfp_solver_types mfp_core PRIVATE OpenMP::OpenMP_CXX nanoflann::nanoflann ${UMFPACK_LIBRARY} ${CHOLMOD_LIBRARY})
 if(MFP_PETSC)
   # PETSc (Debian petsc-dev: with hypre, MUMPS and Open MPI) for solver.linear_solver: petsc
   # and runs across processes.

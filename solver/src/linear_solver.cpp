@@ -4,6 +4,7 @@
 #include "mfp/core/timer.hpp"
 #include "mfp/solver/processes.hpp"
 
+#include <Eigen/CholmodSupport>
 #include <Eigen/IterativeLinearSolvers>
 #include <Eigen/UmfPackSupport>
 
@@ -53,6 +54,31 @@ class UmfpackSolver final : public LinearSolver {
  private:
   const Eigen::SparseMatrix<double>* A_ = nullptr;
   Eigen::UmfPackLU<Eigen::SparseMatrix<double>> lu_;
+};
+
+// CHOLMOD's supernodal Cholesky (SuiteSparse, through Eigen), for a symmetric positive
+// definite matrix (the normal equations of least-squares collocation): it reads the lower
+// triangle and stores one factor, where LU keeps two and pivots.
+class CholmodSolver final : public LinearSolver {
+ public:
+  bool factorize(Eigen::SparseMatrix<double>& A, const Partition&, const SolverOptions&, SolveSummary& s) override {
+    Stopwatch clock;
+    s.linear_solver = "direct (CHOLMOD)";
+    A_ = &A;
+    llt_.compute(A);
+    if (llt_.info() != Eigen::Success) s.message = "the normal matrix is not positive definite (CHOLMOD could not factorise it)";
+    s.times.add("factorize", clock.seconds());
+    return s.message.empty();
+  }
+  bool solve(const Eigen::VectorXd& b, Eigen::VectorXd& x, SolveSummary& s) override {
+    Stopwatch clock;
+    x = llt_.solve(b);
+    return finish(llt_.info() != Eigen::Success ? "CHOLMOD could not solve the system" : "", *A_, b, x, clock, s);
+  }
+
+ private:
+  const Eigen::SparseMatrix<double>* A_ = nullptr;
+  Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double>, Eigen::Lower> llt_;
 };
 
 // Eigen's BiCGSTAB with an ILUT preconditioner.
@@ -108,6 +134,11 @@ std::unique_ptr<LinearSolver> make_linear_solver(const SolverOptions& options, s
   std::unique_ptr<LinearSolver> petsc = make_petsc_solver(kind == LinearSolverKind::Direct);
   MFP_CHECK(petsc != nullptr, "this mfp is built without PETSc");
   return petsc;
+}
+
+std::unique_ptr<LinearSolver> make_normal_equations_solver(const SolverOptions& options, std::size_t unknowns) {
+  if (linear_solver_kind(options, unknowns, false) == LinearSolverKind::Direct) return std::make_unique<CholmodSolver>();
+  return make_linear_solver(options, unknowns, 1);
 }
 
 }  // namespace mfp::solver::detail

@@ -44,6 +44,10 @@ class LinearSolver {
 // (petsc without PETSc, iterative across processes) is refused by the case reader and the
 // command line before; here it is an internal error.
 std::unique_ptr<LinearSolver> make_linear_solver(const SolverOptions& options, std::size_t unknowns, int processes, bool bordered = false);
+// The solver of the normal equations of least-squares collocation (one process, symmetric
+// positive definite): CHOLMOD's Cholesky where make_linear_solver would factorise directly,
+// else what it makes.
+std::unique_ptr<LinearSolver> make_normal_equations_solver(const SolverOptions& options, std::size_t unknowns);
 // The kind make_linear_solver takes: options.linear_solver, or auto's choice for the size.
 LinearSolverKind linear_solver_kind(const SolverOptions& options, std::size_t unknowns, bool bordered);
 

@@ -994,7 +994,7 @@ bool solve_system(const core::PointCloud& cloud, const Problem& problem, const S
     if (!build_least_squares(cloud, problem, options, s, sys)) return false;
     Eigen::SparseMatrix<double>& normal = sys.ls->normal;
     normal = sys.ls->B.transpose() * sys.ls->B;
-    linear = detail::make_linear_solver(options, static_cast<std::size_t>(normal.rows()), 1);
+    linear = detail::make_normal_equations_solver(options, static_cast<std::size_t>(normal.rows()));
     if (!linear->factorize(normal, sys.part, options, s)) return false;
     Eigen::VectorXd free;
     if (!linear->solve(normal_rhs(sys, sys.rhs, sys.ls->second_rhs, true), free, s)) return false;
