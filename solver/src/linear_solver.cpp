@@ -33,53 +33,36 @@ bool finish(std::string message, const Eigen::SparseMatrix<double>& A, const Eig
   return message.empty();
 }
 
-// UMFPACK's LU (SuiteSparse, through Eigen).
-class UmfpackSolver final : public LinearSolver {
+// A SuiteSparse factorisation through Eigen: UMFPACK's LU, or CHOLMOD's supernodal Cholesky
+// for a symmetric positive definite matrix (the normal equations of least-squares
+// collocation: it reads the lower triangle and stores one factor, where LU keeps two and
+// pivots).
+template <class Factorization>
+class SuiteSparseSolver final : public LinearSolver {
  public:
+  SuiteSparseSolver(std::string name, std::string not_factorised) : name_(std::move(name)), not_factorised_(std::move(not_factorised)) {}
   bool factorize(Eigen::SparseMatrix<double>& A, const Partition&, const SolverOptions&, SolveSummary& s) override {
     Stopwatch clock;
-    s.linear_solver = "direct (UMFPACK)";
+    s.linear_solver = "direct (" + name_ + ")";
     A_ = &A;
-    lu_.compute(A);
-    if (lu_.info() != Eigen::Success) s.message = "the system matrix is singular (UMFPACK could not factorise it)";
+    factor_.compute(A);
+    if (factor_.info() != Eigen::Success) s.message = not_factorised_ + " (" + name_ + " could not factorise it)";
     s.times.add("factorize", clock.seconds());
     return s.message.empty();
   }
   bool solve(const Eigen::VectorXd& b, Eigen::VectorXd& x, SolveSummary& s) override {
     Stopwatch clock;
-    x = lu_.solve(b);
-    return finish(lu_.info() != Eigen::Success ? "UMFPACK could not solve the system" : "", *A_, b, x, clock, s);
+    x = factor_.solve(b);
+    return finish(factor_.info() != Eigen::Success ? name_ + " could not solve the system" : "", *A_, b, x, clock, s);
   }
 
  private:
+  std::string name_, not_factorised_;
   const Eigen::SparseMatrix<double>* A_ = nullptr;
-  Eigen::UmfPackLU<Eigen::SparseMatrix<double>> lu_;
+  Factorization factor_;
 };
-
-// CHOLMOD's supernodal Cholesky (SuiteSparse, through Eigen), for a symmetric positive
-// definite matrix (the normal equations of least-squares collocation): it reads the lower
-// triangle and stores one factor, where LU keeps two and pivots.
-class CholmodSolver final : public LinearSolver {
- public:
-  bool factorize(Eigen::SparseMatrix<double>& A, const Partition&, const SolverOptions&, SolveSummary& s) override {
-    Stopwatch clock;
-    s.linear_solver = "direct (CHOLMOD)";
-    A_ = &A;
-    llt_.compute(A);
-    if (llt_.info() != Eigen::Success) s.message = "the normal matrix is not positive definite (CHOLMOD could not factorise it)";
-    s.times.add("factorize", clock.seconds());
-    return s.message.empty();
-  }
-  bool solve(const Eigen::VectorXd& b, Eigen::VectorXd& x, SolveSummary& s) override {
-    Stopwatch clock;
-    x = llt_.solve(b);
-    return finish(llt_.info() != Eigen::Success ? "CHOLMOD could not solve the system" : "", *A_, b, x, clock, s);
-  }
-
- private:
-  const Eigen::SparseMatrix<double>* A_ = nullptr;
-  Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double>, Eigen::Lower> llt_;
-};
+using UmfpackSolver = SuiteSparseSolver<Eigen::UmfPackLU<Eigen::SparseMatrix<double>>>;
+using CholmodSolver = SuiteSparseSolver<Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double>, Eigen::Lower>>;
 
 // Eigen's BiCGSTAB with an ILUT preconditioner.
 class EigenIterativeSolver final : public LinearSolver {
@@ -130,14 +113,16 @@ std::unique_ptr<LinearSolver> make_linear_solver(const SolverOptions& options, s
   const LinearSolverKind kind = linear_solver_kind(options, unknowns, bordered);
   MFP_CHECK(processes == 1 || kind != LinearSolverKind::Iterative, "Eigen's iterative solver runs in one process only");
   if (kind == LinearSolverKind::Iterative) return std::make_unique<EigenIterativeSolver>();
-  if (kind == LinearSolverKind::Direct && processes == 1) return std::make_unique<UmfpackSolver>();
+  if (kind == LinearSolverKind::Direct && processes == 1)
+    return std::make_unique<UmfpackSolver>("UMFPACK", "the system matrix is singular");
   std::unique_ptr<LinearSolver> petsc = make_petsc_solver(kind == LinearSolverKind::Direct);
   MFP_CHECK(petsc != nullptr, "this mfp is built without PETSc");
   return petsc;
 }
 
 std::unique_ptr<LinearSolver> make_normal_equations_solver(const SolverOptions& options, std::size_t unknowns) {
-  if (linear_solver_kind(options, unknowns, false) == LinearSolverKind::Direct) return std::make_unique<CholmodSolver>();
+  if (linear_solver_kind(options, unknowns, false) == LinearSolverKind::Direct)
+    return std::make_unique<CholmodSolver>("CHOLMOD", "the normal matrix is not positive definite");
   return make_linear_solver(options, unknowns, 1);
 }
 
