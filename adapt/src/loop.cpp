@@ -98,7 +98,10 @@ double largest_abs(const std::vector<double>& values) {
 // keeps that solve when its estimate is the smaller.
 std::string solve_and_estimate_level(LevelResult& r, const AdaptInputs& in, const solver::SolverOptions& higher) {
   core::Stopwatch clock;
-  solver::EstimatedSolution es = solver::solve_and_estimate(r.cloud, in.problem, in.solver, higher);
+  solver::SolverOptions solve_options = in.solver;
+  // Anisotropic levels: least squares wherever auto can take it (docs/adapt.md).
+  solve_options.least_squares_preferred = in.adapt.anisotropic_on(in.model != nullptr);
+  solver::EstimatedSolution es = solver::solve_and_estimate(r.cloud, in.problem, solve_options, higher);
   if (!es.solution.summary.converged) return failure(r.level, es.solution.summary.message);
   if (!es.estimated) return failure(r.level, "no error estimate: " + es.message);
   double seconds_estimate = es.seconds;

@@ -106,6 +106,7 @@ NextMetrics next_metrics(const core::PointCloud& cloud, const std::vector<double
   // Each node's metric and edges in its frame: the parameters of a flat domain, the tangent
   // plane of a surface (solver::StencilBuilder).
   const bool surface = stencils.on_surface();
+  const bool anisotropic = o.anisotropic_on(surface);
   std::vector<core::Metric2> now(n);
   for (std::size_t i = 0; i < n; ++i) now[i] = stencils.metric(static_cast<int>(i));
   EdgeFrames frames{[&](int i, int j) { return Vec2(stencils.local(i, j) - stencils.local(i, i)); }, {}};
@@ -118,12 +119,12 @@ NextMetrics next_metrics(const core::PointCloud& cloud, const std::vector<double
   // defect's mean and the gradation use in either case.
   std::vector<std::vector<std::pair<int, double>>> edges;
   std::vector<std::vector<int>> neighbours(n);
-  const bool needs_model = !by_defect || o.anisotropic;
+  const bool needs_model = !by_defect || anisotropic;
   std::vector<CubicForm> forms;
   if (needs_model) {
     if (o.metric_order_resolved() == 3) forms = recover_cubic_forms(cloud, stencils, values);
-    edges = o.metric_order_resolved() == 3 ? cubic_directional_errors(cloud, stencils, forms, o.anisotropic)
-                                           : directional_errors(cloud, stencils, recover_hessians(cloud, stencils, values), o.anisotropic);
+    edges = o.metric_order_resolved() == 3 ? cubic_directional_errors(cloud, stencils, forms, anisotropic)
+                                           : directional_errors(cloud, stencils, recover_hessians(cloud, stencils, values), anisotropic);
     for (std::size_t i = 0; i < n; ++i)
       for (const auto& [j, t] : edges[i]) neighbours[i].push_back(j);
   } else {
@@ -148,7 +149,7 @@ NextMetrics next_metrics(const core::PointCloud& cloud, const std::vector<double
     for (auto& e : targets)
       for (auto& [j, t] : e) t = std::max(t / tau, 1e-12);
     FitOptions fo = o.fit;
-    fo.anisotropic = o.anisotropic;
+    fo.anisotropic = anisotropic;
     fitted = fit_metrics(static_cast<int>(n), frames, targets, fo, out.fit);
     if (!out.fit.usable) {
       out.seconds_fit = clock.seconds();
@@ -172,7 +173,7 @@ NextMetrics next_metrics(const core::PointCloud& cloud, const std::vector<double
   if (by_defect) {
     const std::vector<double> density = defect_densities(now, defect, neighbours);
     // With the third-derivative forms, each shape's stretch is the minimax one (minimax_shape).
-    const bool minimax = o.anisotropic && !forms.empty();
+    const bool minimax = anisotropic && !forms.empty();
 #pragma omp parallel for schedule(dynamic, 256)
     for (std::size_t i = 0; i < n; ++i) {
       core::Metric2 shape = shape_of(fitted[i], o.max_anisotropy);

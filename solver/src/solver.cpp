@@ -978,6 +978,7 @@ bool least_squares_chosen(const SolverOptions& options, const System& sys) {
   if (sys.part.size > 1 || sys.data.mean_fixed ||
       detail::linear_solver_kind(options, static_cast<std::size_t>(sys.n_unknowns), false) != LinearSolverKind::Direct)
     return false;
+  if (options.least_squares_preferred) return true;
   for (int r = 0; r < sys.n_nodes; ++r)
     if (!sys.fixed[r] && sys.data.convects(static_cast<std::size_t>(r))) return true;
   return false;

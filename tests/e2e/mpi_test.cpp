@@ -98,10 +98,13 @@ TEST_F(Mpi, DirectSolvesThroughMumpsAndEigensIterativeIsRefused) {
 
 // An adaptive run on two processes: level 0 as in one process (to the solver's rounding),
 // the later levels close (their clouds follow metrics that differ by that rounding), one
-// convergence table, each level recording its two processes.
+// convergence table, each level recording its two processes. With the square scheme on
+// both (one process takes least squares on anisotropic levels by default, several cannot).
 TEST_F(Mpi, AdaptOnTwoProcessesFollowsTheSingleProcessRun) {
   const auto dir = test::temp_dir("mpi-adapt");
-  const std::string path = test::write_file(dir / "lshape.yaml", test::small_lshape(3));
+  std::string text = test::small_lshape(3);
+  text.replace(text.find("\nadapt:"), 7, "\nsolver: {collocation: square}\nadapt:");
+  const std::string path = test::write_file(dir / "lshape.yaml", text);
   const CliRun one = run_mfp("adapt " + path + " --no-progress -o " + (dir / "one").string(), dir);
   ASSERT_EQ(one.code, 0) << one.err;
   const CliRun two = run_mpi("adapt " + path + " --no-progress -o " + (dir / "two").string(), dir);

@@ -52,15 +52,16 @@ struct AdaptOptions {
   double max_refinement = 4.0;    // no node's spacing more than this many times finer than at the level before (>= 1)
   double growth = 2.0;            // target point count of level k+1 = growth x points of level k (> 1)
   Mode mode = Mode::Adaptive;     // uniform: the case's spacing halved at every level
-  bool anisotropic = false;       // true: the shape (and with size model the size) from the recovered derivatives
-  double time_limit = 0.0;        // seconds; 0: none. No level starts that would end past it
+  // true: the shape (and with size model the size) from the recovered derivatives. Unset:
+  // true on a flat domain, false on a surface (anisotropic_on).
+  std::optional<bool> anisotropic;
+  double time_limit = 0.0;  // seconds; 0: none. No level starts that would end past it
   FitOptions fit;
 
+  bool anisotropic_on(bool surface) const { return anisotropic.value_or(!surface); }
   int metric_order_resolved() const { return metric_order != 0 ? metric_order : size == Size::Defect ? 3 : 2; }
   // The estimate's operator as resolved from the two above.
-  solver::Basis estimate_operator_basis() const {
-    return estimate_basis ? *estimate_basis : anisotropic ? solver::Basis::Cubic : solver::Basis::Quartic;
-  }
+  solver::Basis estimate_operator_basis() const { return estimate_basis ? *estimate_basis : solver::Basis::Quartic; }
   int estimate_operator_stencil() const {
     return estimate_stencil > 0 ? estimate_stencil : estimate_operator_basis() == solver::Basis::Quartic ? 50 : 30;
   }

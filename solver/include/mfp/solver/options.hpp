@@ -78,6 +78,10 @@ struct SolverOptions {
   // theta) besides the polynomial basis (docs/solver.md, "Corner singularities"); the default
   // (`solver.corner_singularities: none` turns it off).
   bool corner_singularities = true;
+  // With collocation auto: least squares on every system it can solve (one process, direct,
+  // no fixed mean), not only where there is convection. Set by the adaptive loop for
+  // anisotropic levels (docs/adapt.md); not a case key.
+  bool least_squares_preferred = false;
   // Iterative solvers (Eigen's and PETSc's): relative residual and iteration cap.
   double tolerance = 1e-10;
   int max_iterations = 5000;
