@@ -38,8 +38,8 @@ struct AdaptOptions {
   int metric_order = 0;
   // The operator of the defect-correction estimate: its basis (cubic or quartic) and stencil
   // size (docs/adapt.md, "The error estimate").
-  // Unset: quartic on 50 nodes for isotropic metrics, cubic on 30 for anisotropic ones (large
-  // quartic stencils reach across a layer from outside it on stretched clouds).
+  // Unset: quartic on 50 nodes (session 19; before, cubic on 30 for anisotropic metrics,
+  // which overestimated 2-12x on smooth problems: docs/adapt.md).
   std::optional<solver::Basis> estimate_basis;
   int estimate_stencil = 0;  // in [basis size + 2, 60]; 0: 50 for quartic, 30 for cubic
   // Its fit weighs each stencil node by its area on rows without convection (weights: area,
