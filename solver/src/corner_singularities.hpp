@@ -29,9 +29,9 @@ struct SingularCorner {
   double omega = 0.0;  // interior angle, (0, 2 pi]
   double lambda = 0.0;
   bool sine = true;  // r^lambda sin(lambda theta) (Dirichlet at theta = 0), else cos
-  // Rows within this distance fit the function: half the distance to the nearest other
-  // control node along the boundary either way (the singular expansion's reach is set by
-  // the next corner or curve end).
+  // Rows within this distance fit the function: the distance to the nearest other control
+  // node along the boundary either way (the singular expansion's reach is set by the next
+  // corner or curve end; half of it left the largest error on the ring just outside).
   double radius = 0.0;
   int node = -1;  // the corner's control node in the cloud
 };

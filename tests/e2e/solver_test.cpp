@@ -204,6 +204,16 @@ TEST(SolverCorners, EnrichingTheRowsAtTheSlitsTipRemovesItsError) {
   EXPECT_LT(enriched.errors.max_abs, 1e-2 * plain.errors.max_abs);
 }
 
+// The case `text` (its metric `h: 0.1`) solved at h = 0.1, 0.05 and 0.025, each converged.
+void halving_runs(const std::string& text, const std::string& name, std::vector<SolveRun>& runs) {
+  for (const char* h : {"h: 0.1", "h: 0.05", "h: 0.025"}) {
+    std::string u = text;
+    u.replace(u.find("h: 0.1"), 6, h);
+    runs.push_back(run_text(u, name));
+    ASSERT_TRUE(runs.back().summary.converged) << runs.back().summary.message;
+  }
+}
+
 // A singular solution with a smooth part, u = r^(2/3) sin(2 theta / 3) + exp(x + y) on the
 // L-shape: the enriched rows must stay consistent for the smooth part too (the fit is exact
 // for the corner's function, not for u), so the max error falls at second order on uniform
@@ -214,13 +224,8 @@ TEST(SolverCorners, ASingularSolutionWithASmoothPartConvergesAtSecondOrder) {
   const std::string angle = "atan2(y, x) + 2*pi : atan2(y, x)))";
   t.insert(t.find(angle) + angle.size(), " + exp(x+y)");
   std::vector<SolveRun> runs;
-  for (const char* h : {"h: 0.1", "h: 0.05", "h: 0.025"}) {
-    std::string u = t;
-    u.replace(u.find("h: 0.1"), 6, h);
-    runs.push_back(run_text(u, "lshape-smooth"));
-    ASSERT_TRUE(runs.back().summary.converged) << runs.back().summary.message;
-    EXPECT_GT(runs.back().summary.enriched_rows, 0u);
-  }
+  ASSERT_NO_FATAL_FAILURE(halving_runs(t, "lshape-smooth", runs));
+  for (const SolveRun& r : runs) EXPECT_GT(r.summary.enriched_rows, 0u);
   EXPECT_GE(fitted_order(runs), 1.8);
   EXPECT_LT(runs.back().errors.max_abs, 3e-5);
 }
@@ -260,13 +265,8 @@ output:
          std::vector<std::pair<std::string, std::string>>{{"CURVE_A", v.a}, {"CURVE_B", v.b}, {"POWER", v.power}, {"LAMBDA", v.lambda}})
       t.replace(t.find(key), key.size(), value);
     std::vector<SolveRun> runs;
-    for (const char* h : {"h: 0.1", "h: 0.05", "h: 0.025"}) {
-      std::string u = t;
-      u.replace(u.find("h: 0.1"), 6, h);
-      runs.push_back(run_text(u, "flux-corner"));
-      ASSERT_TRUE(runs.back().summary.converged) << runs.back().summary.message;
-      EXPECT_EQ(runs.back().summary.singular_corners, 1u) << v.lambda;
-    }
+    ASSERT_NO_FATAL_FAILURE(halving_runs(t, "flux-corner", runs));
+    for (const SolveRun& r : runs) EXPECT_EQ(r.summary.singular_corners, 1u) << v.lambda;
     EXPECT_GE(fitted_order(runs), 1.8) << v.lambda;
     const SolveRun plain = run_text(with_solver(t.replace(t.find("h: 0.1"), 6, "h: 0.025"), "{corner_singularities: none}"), "flux-plain");
     EXPECT_GT(plain.errors.max_abs, 100 * runs.back().errors.max_abs) << v.lambda;
