@@ -96,13 +96,15 @@ std::vector<std::vector<std::pair<int, double>>> cubic_directional_errors(const 
   const int n = static_cast<int>(cloud.size());
   // |T| along unit directions, sampled: its maximum per node and over the cloud.
   constexpr int kDirections = 180;
+  std::vector<core::Vec2> directions(kDirections);
+  for (int k = 0; k < kDirections; ++k) {
+    const double angle = std::numbers::pi * k / kDirections;
+    directions[static_cast<std::size_t>(k)] = core::Vec2(std::cos(angle), std::sin(angle));
+  }
   std::vector<double> t_max(n, 0.0);
 #pragma omp parallel for schedule(dynamic, 256)
   for (int i = 0; i < n; ++i)
-    for (int k = 0; k < kDirections; ++k) {
-      const double angle = std::numbers::pi * k / kDirections;
-      t_max[i] = std::max(t_max[i], std::abs(forms[i](core::Vec2(std::cos(angle), std::sin(angle)))));
-    }
+    for (const core::Vec2& d : directions) t_max[i] = std::max(t_max[i], std::abs(forms[i](d)));
   double scale = 0.0;
   for (double t : t_max) scale = std::max(scale, t);
   const double floor = 1e-8 * (scale > 0.0 ? scale : 1.0);

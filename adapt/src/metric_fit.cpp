@@ -2,10 +2,13 @@
 
 #include "mfp/core/timer.hpp"
 
-#include <ceres/ceres.h>
+#include <ceres/tiny_solver.h>
+#include <ceres/tiny_solver_autodiff_function.h>
 
 #include <cstdio>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <numeric>
 
@@ -13,39 +16,78 @@ namespace mfp::adapt {
 
 namespace {
 
-struct EdgeResidual {
+// One edge of a node's fit: its vector in the node's frame and log of its target.
+struct FitEdge {
   double dx, dy, log_target;
+};
+
+// All residuals of one node's fit, for ceres::TinySolver: per edge the Huber-weighted log
+// length residual, then (second sweep) sqrt(coupling) (S_i - S_j) against the neighbours'
+// fixed first-sweep metrics. DIM 3 fits S = [[s0, s1], [s1, s2]], DIM 1 an isotropic log
+// scale. The Huber loss enters as the residual sign(r) sqrt(rho(r^2)), whose square is
+// Ceres' HuberLoss rho(r^2) = r^2 (|r| <= a), 2 a |r| - a^2 (otherwise): the same cost and
+// minimiser, continuously differentiable at |r| = a.
+template <int DIM>
+struct NodeFit {
+  const std::vector<FitEdge>* edges;
+  const std::vector<std::array<double, 3>>* others;  // empty in the first sweep
+  double w, huber;
+
+  int NumResiduals() const { return static_cast<int>(edges->size() + others->size() * DIM); }
+
+  template <class T>
+  T robust(const T& r) const {
+    using std::abs;
+    using std::sqrt;
+    const T a = abs(r);
+    if (a <= T(huber)) return r;
+    const T s = sqrt(2.0 * huber * a - huber * huber);
+    return r < T(0.0) ? -s : s;
+  }
+
   template <class T>
   bool operator()(const T* s, T* r) const {
-    T m[3];
-    exp_symmetric(s, m);
-    const T l2 = m[0] * dx * dx + 2.0 * m[1] * dx * dy + m[2] * dy * dy;
-    r[0] = log(l2) - log_target;
+    using std::log;
+    std::size_t k = 0;
+    if constexpr (DIM == 3) {
+      T m[3];
+      exp_symmetric(s, m);
+      for (const FitEdge& e : *edges)
+        r[k++] = robust(T(log(m[0] * e.dx * e.dx + 2.0 * m[1] * e.dx * e.dy + m[2] * e.dy * e.dy)) - e.log_target);
+    } else {
+      for (const FitEdge& e : *edges) r[k++] = robust(s[0] + e.dx - e.log_target);  // dx holds log |d|^2
+    }
+    for (const auto& o : *others)
+      for (int c = 0; c < DIM; ++c)
+        r[k++] = (c == 1 ? w * std::sqrt(2.0) : w) * (s[c] - o[static_cast<std::size_t>(c)]);  // the off-diagonal counts twice in ||.||_F
     return true;
   }
 };
 
-struct IsotropicEdgeResidual {
-  double d2, log_target;
-  template <class T>
-  bool operator()(const T* s, T* r) const {
-    r[0] = s[0] + std::log(d2) - log_target;
-    return true;
-  }
+struct NodeResult {
+  double initial_cost = 0.0, final_cost = 0.0;
+  int iterations = 0;
 };
 
-// sqrt(coupling) (S_i - S_j) with S_j held fixed.
-template <int N>
-struct FixedCoupling {
-  double w;
-  double other[3];
-  template <class T>
-  bool operator()(const T* a, T* r) const {
-    for (int k = 0; k < N; ++k) r[k] = w * (a[k] - other[k]);
-    if constexpr (N == 3) r[1] *= std::sqrt(2.0);  // the off-diagonal counts twice in ||.||_F
-    return true;
-  }
-};
+template <int DIM>
+NodeResult solve_node(const std::vector<FitEdge>& edges, const std::vector<std::array<double, 3>>& others, const FitOptions& options,
+                      double* si) {
+  const NodeFit<DIM> functor{&edges, &others, std::sqrt(options.coupling), options.huber};
+  using Function = ceres::TinySolverAutoDiffFunction<NodeFit<DIM>, Eigen::Dynamic, DIM>;
+  const Function f(functor);
+  ceres::TinySolver<Function> solver;
+  solver.options.max_num_iterations = options.max_iterations;
+  solver.options.function_tolerance = 1e-14;
+  solver.options.gradient_tolerance = 1e-14;
+  solver.options.parameter_tolerance = 1e-12;
+  typename ceres::TinySolver<Function>::Parameters x;
+  for (int k = 0; k < DIM; ++k) x[k] = si[k];
+  const auto& s = solver.Solve(f, &x);
+  // TinySolver rejects a step whose residuals are not finite; the clamp keeps exp(S) within
+  // e^-50 .. e^50 whatever the targets ask for.
+  for (int k = 0; k < DIM; ++k) si[k] = std::isfinite(x[k]) ? std::clamp(x[k], -50.0, 50.0) : x[k];
+  return {s.initial_cost, s.final_cost, s.iterations};
+}
 
 }  // namespace
 
@@ -79,7 +121,6 @@ std::vector<core::Metric2> fit_metrics(int n, const EdgeFrames& frames, const st
     params[static_cast<std::size_t>(i) * dim] = s0;
     if (dim == 3) params[3 * static_cast<std::size_t>(i) + 2] = s0;
   }
-  const double w = std::sqrt(options.coupling);
   // Per-node costs, summed in node order after the sweep: an OpenMP reduction would add them
   // in an order that depends on the threads, and the reported cost would change in its last
   // bits with the thread count.
@@ -95,17 +136,13 @@ std::vector<core::Metric2> fit_metrics(int n, const EdgeFrames& frames, const st
     for (int i = 0; i < n; ++i) {
       if (edges[i].empty()) continue;
       double* si = &params[static_cast<std::size_t>(i) * dim];
-      ceres::Problem problem;
+      std::vector<FitEdge> fe;
+      std::vector<std::array<double, 3>> others;
+      fe.reserve(edges[i].size());
       for (const auto& [j, t] : edges[i]) {
         const core::Vec2 d = frames.edge(i, j);
-        ceres::LossFunction* loss = new ceres::HuberLoss(options.huber);
-        if (dim == 3)
-          problem.AddResidualBlock(new ceres::AutoDiffCostFunction<EdgeResidual, 1, 3>(new EdgeResidual{d.x(), d.y(), std::log(t)}), loss,
-                                   si);
-        else
-          problem.AddResidualBlock(
-              new ceres::AutoDiffCostFunction<IsotropicEdgeResidual, 1, 1>(new IsotropicEdgeResidual{d.squaredNorm(), std::log(t)}), loss,
-              si);
+        if (dim == 3) fe.push_back({d.x(), d.y(), std::log(t)});
+        else fe.push_back({std::log(d.squaredNorm()), 0.0, std::log(t)});
         if (sweep > 0) {
           const double* sj = &previous[static_cast<std::size_t>(j) * dim];
           if (dim == 3 && frames.to_frame_of) {
@@ -114,39 +151,18 @@ std::vector<core::Metric2> fit_metrics(int n, const EdgeFrames& frames, const st
             Eigen::Matrix2d S;
             S << sj[0], sj[1], sj[1], sj[2];
             const Eigen::Matrix2d Si = R * S * R.transpose();
-            problem.AddResidualBlock(new ceres::AutoDiffCostFunction<FixedCoupling<3>, 3, 3>(
-                                         new FixedCoupling<3>{w, {Si(0, 0), 0.5 * (Si(0, 1) + Si(1, 0)), Si(1, 1)}}),
-                                     nullptr, si);
-          } else if (dim == 3)
-            problem.AddResidualBlock(
-                new ceres::AutoDiffCostFunction<FixedCoupling<3>, 3, 3>(new FixedCoupling<3>{w, {sj[0], sj[1], sj[2]}}), nullptr, si);
-          else
-            problem.AddResidualBlock(new ceres::AutoDiffCostFunction<FixedCoupling<1>, 1, 1>(new FixedCoupling<1>{w, {sj[0], 0, 0}}),
-                                     nullptr, si);
+            others.push_back({Si(0, 0), 0.5 * (Si(0, 1) + Si(1, 0)), Si(1, 1)});
+          } else if (dim == 3) others.push_back({sj[0], sj[1], sj[2]});
+          else others.push_back({sj[0], 0.0, 0.0});
         }
       }
-      // Bounds keep exp(S) finite (eigenvalues within e^-50 .. e^50): without them a step
-      // of Levenberg-Marquardt can overflow and make the residuals non-finite.
-      for (int k = 0; k < dim; ++k) {
-        problem.SetParameterLowerBound(si, k, -50.0);
-        problem.SetParameterUpperBound(si, k, 50.0);
-      }
-      ceres::Solver::Options sopt;
-      sopt.linear_solver_type = ceres::DENSE_QR;
-      sopt.max_num_iterations = options.max_iterations;
-      sopt.function_tolerance = 1e-12;
-      sopt.gradient_tolerance = 1e-14;
-      sopt.parameter_tolerance = 1e-12;
-      sopt.logging_type = ceres::SILENT;
-      sopt.num_threads = 1;
-      ceres::Solver::Summary s;
-      ceres::Solve(sopt, &problem, &s);
+      const NodeResult s = dim == 3 ? solve_node<3>(fe, others, options, si) : solve_node<1>(fe, others, options, si);
       if (sweep + 1 == sweeps) {
         initial[static_cast<std::size_t>(i)] = s.initial_cost;
         final_cost[static_cast<std::size_t>(i)] = s.final_cost;
-        iterations += static_cast<int>(s.iterations.size());
+        iterations += s.iterations;
       }
-      if (!s.IsSolutionUsable() || !std::isfinite(si[0])) ++unusable;
+      if (!std::isfinite(si[0]) || !std::isfinite(s.final_cost)) ++unusable;
     }
   }
   summary.initial_cost = std::accumulate(initial.begin(), initial.end(), 0.0);

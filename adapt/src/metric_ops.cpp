@@ -62,6 +62,10 @@ int gradate(const EdgeFrames& frames, std::vector<Metric2>& m, const std::vector
         const double l = m[a].length(frames.edge(a, b));
         const double eta = 1.0 / (1.0 + (beta - 1.0) * l);
         const Metric2 bound = frames.in_frame_of(b, a, m[a].scaled(eta * eta));
+        // m[b] already at least the bound (their difference positive semi-definite): the
+        // intersection is m[b] itself, and most edges are like that after the first pass.
+        const double da = m[b].a() - bound.a(), db = m[b].b() - bound.b(), dc = m[b].c() - bound.c();
+        if (da >= 0.0 && dc >= 0.0 && da * dc >= db * db) continue;
         const Metric2 next = intersect(m[b], bound);
         const double change = std::abs(next.a() - m[b].a()) + std::abs(next.b() - m[b].b()) + std::abs(next.c() - m[b].c());
         if (change > 1e-6 * (std::abs(m[b].a()) + std::abs(m[b].c()))) {

@@ -7,6 +7,7 @@
 #include "mfp/solver/stencil.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -73,13 +74,19 @@ core::Metric2 minimax_shape(const CubicForm& form, const core::Metric2& shape, d
   const core::Principal p = shape.principal();
   const double s0 = p.h1 / p.h2;
   if (!(s0 > 1.0 + 1e-9) || !(r > 0.0)) return shape;
+  // The directions sampled, every 2.5 degrees of the half turn (the form's absolute value is even).
+  static const std::array<std::pair<double, double>, 72> kDirections = [] {
+    std::array<std::pair<double, double>, 72> t;
+    for (int k = 0; k < 72; ++k) {
+      const double phi = std::numbers::pi * k / 72;
+      t[static_cast<std::size_t>(k)] = {std::cos(phi), std::sin(phi)};
+    }
+    return t;
+  }();
   auto worst = [&](double s) {
     const double a = r * std::sqrt(s), b = r / std::sqrt(s);
     double e = 0.0;
-    for (int k = 0; k < 72; ++k) {
-      const double phi = std::numbers::pi * k / 72;
-      e = std::max(e, form(a * std::cos(phi) * p.e1 + b * std::sin(phi) * p.e2));
-    }
+    for (const auto& [c, sn] : kDirections) e = std::max(e, form(a * c * p.e1 + b * sn * p.e2));
     return e;
   };
   constexpr int kSteps = 24;

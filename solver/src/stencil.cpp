@@ -56,8 +56,14 @@ struct Candidate {
 // quadrant (the selection is then the same as from a longer list).
 template <class Visible>
 bool scan_candidates(std::vector<Candidate>& cand, std::size_t want, int n, Visible visible, std::vector<Candidate>& out) {
-  std::sort(cand.begin(), cand.end(), [](const Candidate& a, const Candidate& b) { return a.d < b.d || (a.d == b.d && a.id < b.id); });
-  if (cand.size() > want) cand.resize(want);
+  // The nearest `want` in order (distance, then id: a total order, so the same as sorting all).
+  const auto nearer = [](const Candidate& a, const Candidate& b) { return a.d < b.d || (a.d == b.d && a.id < b.id); };
+  if (cand.size() > want) {
+    std::partial_sort(cand.begin(), cand.begin() + static_cast<std::ptrdiff_t>(want), cand.end(), nearer);
+    cand.resize(want);
+  } else {
+    std::sort(cand.begin(), cand.end(), nearer);
+  }
   out.clear();
   bool seen[4] = {false, false, false, false};
   int quadrants_seen = 0;

@@ -44,6 +44,51 @@ TEST(MetricFit, RecoversAKnownMetricFromExactDirectionalErrorsOfAQuadratic) {
   EXPECT_NEAR(mc[0].a(), m[0].a(), 1e-6 * m[0].a());
 }
 
+TEST(MetricFit, TheHuberLossKeepsAWildTargetFromPullingTheFitAndTheCostIsItsSum) {
+  // Exact targets of a known metric on every edge but one per node, which asks for 1e6
+  // times the squared length: its log residual is log(1e6) = 13.8, which the Huber loss
+  // (scale 1) counts linearly, a plain least-squares fit (scale 1e9) quadratically. The
+  // Huber fit's inlier residuals must stay several times smaller than the plain fit's, and
+  // the reported cost is sum_i 1/2 sum_j rho(r_ij^2) at the metrics returned.
+  const Metric2 h = Metric2::from_spacing(0.05, 0.02, 0.3);
+  std::mt19937 rng(4);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::vector<Vec2> x;
+  for (int i = 0; i < 60; ++i) x.emplace_back(u(rng), u(rng));
+  std::vector<std::vector<std::pair<int, double>>> edges(x.size());
+  for (std::size_t i = 0; i < x.size(); ++i)
+    for (std::size_t j = 0; j < x.size(); ++j)
+      if (i != j && (x[i] - x[j]).norm() < 0.4) {
+        const double t = h.length_squared(x[j] - x[i]);
+        edges[i].emplace_back(static_cast<int>(j), edges[i].empty() ? 1e6 * t : t);
+      }
+  FitOptions o;
+  o.coupling = 0.0;
+  FitSummary s, plain_summary;
+  const auto m = fit_metrics(x, edges, o, s);
+  ASSERT_TRUE(s.usable) << s.message;
+  FitOptions plain = o;
+  plain.huber = 1e9;
+  const auto mp = fit_metrics(x, edges, plain, plain_summary);
+  ASSERT_TRUE(plain_summary.usable) << plain_summary.message;
+  double cost = 0.0, inlier_huber = 0.0, inlier_plain = 0.0;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    ASSERT_GE(edges[i].size(), 10u);
+    for (std::size_t k = 0; k < edges[i].size(); ++k) {
+      const auto& [j, t] = edges[i][k];
+      const double r = std::log(m[i].length_squared(x[j] - x[i]) / t);
+      cost += 0.5 * (std::abs(r) <= o.huber ? r * r : 2.0 * o.huber * std::abs(r) - o.huber * o.huber);
+      if (k == 0) continue;
+      inlier_huber += r * r;
+      inlier_plain += std::pow(std::log(mp[i].length_squared(x[j] - x[i]) / t), 2);
+    }
+  }
+  EXPECT_LT(inlier_huber, 0.1 * inlier_plain);
+  EXPECT_NEAR(s.final_cost, cost, 1e-9 * cost);
+  EXPECT_LT(s.final_cost, s.initial_cost);
+  EXPECT_GT(s.iterations, 0);
+}
+
 TEST(Reports, FitAndAdaptiveRunsSayWhatHappenedInOneLine) {
   FitSummary f;
   f.usable = true;

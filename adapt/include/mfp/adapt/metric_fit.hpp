@@ -2,10 +2,12 @@
 // directional targets t_ij (the squared metric length each edge should have), find
 // M_i = exp(S_i), S_i symmetric (log-Euclidean: M_i is SPD by construction), minimising
 //   sum_ij rho( log(d_ij^T M_i d_ij) - log(t_ij) )^2 + coupling sum_(i,j) ||S_i - S_j||_F^2,
-// with rho the Huber loss. Solved as per-node Ceres problems in parallel (3 unknowns and
-// ~11 residuals each, DENSE_QR), by block Jacobi on the coupling: a first sweep fits every
-// node alone, a second refits it with the coupling to its neighbours' first-sweep metrics.
-// (One global problem with SPARSE_NORMAL_CHOLESKY took 229 s for 54565 nodes; see
+// with rho the Huber loss. Solved node by node in parallel with ceres::TinySolver (3
+// unknowns and ~11 residuals each, Levenberg-Marquardt with automatic derivatives; the Huber
+// loss enters as the residual sign(r) sqrt(rho(r^2)), the same cost), by block Jacobi on the
+// coupling: a first sweep fits every node alone, a second refits it with the coupling to
+// its neighbours' first-sweep metrics. (One global problem with SPARSE_NORMAL_CHOLESKY took
+// 229 s for 54565 nodes; a ceres::Problem per node 1.3 s for 18991, TinySolver 0.12 s; see
 // docs/adapt.md.)
 #pragma once
 
