@@ -1,11 +1,14 @@
 #include "corner_singularities.hpp"
 
+#include "mfp/core/error.hpp"
+
 #include <Eigen/QR>
 
 #include <cmath>
 #include <complex>
 #include <numbers>
 #include <optional>
+#include <string>
 
 namespace mfp::solver::detail {
 
@@ -181,7 +184,9 @@ bool enrich_weights(ShapeWeights& w, const std::vector<core::Vec2>& points, cons
   // at the centre (the same span with the monomials, but computed without cancellation where
   // the function is nearly a polynomial on the stencil, and with no value or derivative at
   // the centre).
-  const int degree = m == 6 ? 2 : m == 10 ? 3 : 4;
+  // The degree d of a complete basis of m = (d + 1)(d + 2) / 2 monomials.
+  const int degree = static_cast<int>(std::lround((std::sqrt(8.0 * m + 1.0) - 3.0) / 2.0));
+  MFP_CHECK((degree + 1) * (degree + 2) / 2 == m, "enrich_weights: " + std::to_string(m) + " monomials are no complete basis");
   Eigen::MatrixXd S(n, k);
   for (int q = 0; q < k; ++q)
     for (int j = 0; j < n; ++j)
