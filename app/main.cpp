@@ -8,6 +8,7 @@
 // internal error.
 #include "commands.hpp"
 
+#include "mfp/core/allocator.hpp"
 #include "mfp/core/error.hpp"
 #include "mfp/io/writers.hpp"
 #include "mfp/solver/processes.hpp"
@@ -27,6 +28,7 @@
 using mfp::core::InputError;
 
 int main(int argc, char** argv) {
+  mfp::core::tune_allocator_for_large_clouds();
   // Under mpirun every process runs the same command on the same, replicated cloud; only
   // rank 0 prints results and writes files (docs/solver.md, "Runs across processes").
   mfp::solver::start_processes();

@@ -158,5 +158,3 @@ BENCHMARK(ThinLayerIsotropicTwin)->Arg(100'000)->Arg(1'000'000)->Unit(benchmark:
 }  // namespace
 
 BENCHMARK(Hemisphere)->Arg(10'000)->Arg(100'000)->Arg(1'000'000)->Unit(benchmark::kMillisecond)->Iterations(1);
-
-BENCHMARK_MAIN();

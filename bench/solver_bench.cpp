@@ -73,5 +73,3 @@ BENCHMARK(Poisson)->Arg(10'000)->Arg(100'000)->Arg(1'000'000)->Unit(benchmark::k
 BENCHMARK(PoissonPetsc)->Arg(10'000)->Arg(100'000)->Arg(1'000'000)->Unit(benchmark::kMillisecond)->Iterations(1);
 
 }  // namespace
-
-BENCHMARK_MAIN();

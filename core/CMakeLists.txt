@@ -1,4 +1,5 @@
 add_library(mfp_core
+  src/allocator.cpp
   src/background_csv.cpp
   src/error.cpp
   src/metric.cpp

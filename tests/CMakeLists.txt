@@ -19,7 +19,8 @@ mfp_test(core_test LINKS mfp_core SOURCES
   unit/core/point_index_test.cpp
   unit/core/segment_index_test.cpp
   unit/core/background_mesh_test.cpp
-  unit/core/medit_test.cpp)
+  unit/core/medit_test.cpp
+  unit/core/allocator_test.cpp)
 
 mfp_test(generator_test LINKS mfp_generator OpenMP::OpenMP_CXX SOURCES
   unit/generator/nurbs_curve_test.cpp
