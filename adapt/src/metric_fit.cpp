@@ -83,10 +83,25 @@ NodeResult solve_node(const std::vector<FitEdge>& edges, const std::vector<std::
   typename ceres::TinySolver<Function>::Parameters x;
   for (int k = 0; k < DIM; ++k) x[k] = si[k];
   const auto& s = solver.Solve(f, &x);
-  // TinySolver rejects a step whose residuals are not finite; the clamp keeps exp(S) within
-  // e^-50 .. e^50 whatever the targets ask for.
-  for (int k = 0; k < DIM; ++k) si[k] = std::isfinite(x[k]) ? std::clamp(x[k], -50.0, 50.0) : x[k];
+  for (int k = 0; k < DIM; ++k) si[k] = x[k];
   return {s.initial_cost, s.final_cost, s.iterations};
+}
+
+// The clamp that keeps exp(S) within e^-50 .. e^50 whatever the targets ask for (TinySolver
+// rejects a step whose residuals are not finite, but targets that ask for an unbounded
+// stretch drive S far out). Returns whether S is finite and exp(S), as computed, positive
+// definite: past a log stretch of about 18 it rounds to a singular or indefinite matrix
+// (the clamp can leave S = [[-50, 50], [50, -50]]), whose lengths have no logarithm.
+bool clamp_finite(double* si, int dim) {
+  for (int k = 0; k < dim; ++k) {
+    if (!std::isfinite(si[k])) return false;
+    si[k] = std::clamp(si[k], -50.0, 50.0);
+  }
+  if (dim == 1) return true;
+  double m[3];
+  exp_symmetric(si, m);
+  const double det = m[0] * m[2] - m[1] * m[1];
+  return m[0] > 0.0 && m[2] > 0.0 && std::isfinite(det) && det > 0.0;
 }
 
 }  // namespace
@@ -125,14 +140,19 @@ std::vector<core::Metric2> fit_metrics(int n, const EdgeFrames& frames, const st
   // in an order that depends on the threads, and the reported cost would change in its last
   // bits with the thread count.
   std::vector<double> initial(static_cast<std::size_t>(n), 0.0), final_cost(static_cast<std::size_t>(n), 0.0);
-  int iterations = 0, unusable = 0;
+  // A node whose fit comes back not finite keeps this starting metric (counted, reported);
+  // the fit is unusable only when a start is not finite (targets that are not).
+  const std::vector<double> start = params;
+  int iterations = 0, unusable = 0, restarted = 0;
+  for (int i = 0; i < n; ++i)
+    if (!edges[i].empty() && !std::isfinite(params[static_cast<std::size_t>(i) * dim])) ++unusable;
   std::string message;
   // Block Jacobi on the coupled problem: sweep 0 fits each node alone; sweep 1 refits each
   // node with the coupling to its neighbours' sweep-0 metrics held fixed.
   const int sweeps = options.coupling > 0.0 ? 2 : 1;
   for (int sweep = 0; sweep < sweeps; ++sweep) {
     const std::vector<double> previous = params;
-#pragma omp parallel for schedule(dynamic, 64) reduction(+ : iterations, unusable)
+#pragma omp parallel for schedule(dynamic, 64) reduction(+ : iterations, restarted)
     for (int i = 0; i < n; ++i) {
       if (edges[i].empty()) continue;
       double* si = &params[static_cast<std::size_t>(i) * dim];
@@ -157,19 +177,26 @@ std::vector<core::Metric2> fit_metrics(int n, const EdgeFrames& frames, const st
         }
       }
       const NodeResult s = dim == 3 ? solve_node<3>(fe, others, options, si) : solve_node<1>(fe, others, options, si);
+      const bool finite = clamp_finite(si, dim) && std::isfinite(s.final_cost);
+      if (!finite) {
+        for (int k = 0; k < dim; ++k) si[k] = start[static_cast<std::size_t>(i) * dim + static_cast<std::size_t>(k)];
+        ++restarted;
+      }
       if (sweep + 1 == sweeps) {
-        initial[static_cast<std::size_t>(i)] = s.initial_cost;
-        final_cost[static_cast<std::size_t>(i)] = s.final_cost;
+        initial[static_cast<std::size_t>(i)] = finite ? s.initial_cost : 0.0;
+        final_cost[static_cast<std::size_t>(i)] = finite ? s.final_cost : 0.0;
         iterations += s.iterations;
       }
-      if (!std::isfinite(si[0]) || !std::isfinite(s.final_cost)) ++unusable;
     }
   }
   summary.initial_cost = std::accumulate(initial.begin(), initial.end(), 0.0);
   summary.final_cost = std::accumulate(final_cost.begin(), final_cost.end(), 0.0);
   summary.iterations = iterations;
   summary.usable = unusable == 0;
-  summary.message = unusable == 0 ? "converged" : std::to_string(unusable) + " node fits were not usable";
+  summary.restarted = restarted;
+  summary.message = unusable > 0    ? std::to_string(unusable) + " nodes have targets that are not finite"
+                    : restarted > 0 ? "converged; " + std::to_string(restarted) + " node fits not finite, kept at their start"
+                                    : "converged";
   std::vector<core::Metric2> out(static_cast<std::size_t>(n));
   for (int i = 0; i < n; ++i) {
     const double* si = &params[static_cast<std::size_t>(i) * dim];

@@ -34,6 +34,7 @@ LevelRecord level_record(const adapt::LevelResult& r, bool exact) {
   o.fit_seconds = r.fit.seconds;
   o.fit_iterations = r.fit.iterations;
   o.fit_ran = r.fit.ran;
+  o.fit_restarted = r.fit.restarted;
   o.anisotropic_nodes = r.anisotropic_nodes;
   o.max_stretch = r.max_stretch;
   o.has_next = !r.next.empty();
@@ -77,7 +78,8 @@ nlohmann::json to_json(const LevelRecord& r) {
               {"final_cost", r.fit_final_cost},
               {"iterations", r.fit_iterations},
               {"seconds", r.fit_seconds},
-              {"ran", r.fit_ran}};
+              {"ran", r.fit_ran},
+              {"restarted", r.fit_restarted}};
   j["next_metric"] = {{"written", r.has_next}, {"anisotropic_nodes", r.anisotropic_nodes}, {"max_stretch", r.max_stretch}};
   j["solve"] = {{"linear_solver", r.linear_solver},
                 {"iterations", r.iterations},
@@ -126,6 +128,7 @@ LevelRecord level_record_from_json(const nlohmann::json& j) {
   r.fit_iterations = f.at("iterations").get<int>();
   r.fit_seconds = f.at("seconds").get<double>();
   r.fit_ran = f.value("ran", true);
+  r.fit_restarted = f.value("restarted", 0);
   const auto& n = j.at("next_metric");
   r.has_next = n.at("written").get<bool>();
   r.anisotropic_nodes = n.at("anisotropic_nodes").get<std::size_t>();

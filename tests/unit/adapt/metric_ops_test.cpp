@@ -44,6 +44,35 @@ TEST(MetricFit, RecoversAKnownMetricFromExactDirectionalErrorsOfAQuadratic) {
   EXPECT_NEAR(mc[0].a(), m[0].a(), 1e-6 * m[0].a());
 }
 
+TEST(MetricFit, ANodeWhoseFitRunsAwayRestartsFromItsStartingMetricAndTheFitStaysUsable) {
+  // Unit targets along x and y and a vanishing one along the diagonal: the optimum is the
+  // singular limit of M (h along the diagonal without bound). The first sweep drives S to
+  // the clamp at +-50, where exp(S) rounds to a matrix that is not positive definite, whose
+  // lengths have no logarithm: the node must go back to its starting metric (counted), so
+  // that the coupled sweep, its own and its neighbours', starts from finite lengths; the
+  // fit stays usable (it used to fail the whole level: "1 node fits were not usable") and
+  // every metric is positive definite. Without the coupling the node keeps its start.
+  const double h = 0.01;
+  const std::vector<Vec2> x = {{0, 0}, {h, 0}, {0, h}, {h, h}, {-h, -h}, {-h, 0}, {0, -h}};
+  std::vector<std::vector<std::pair<int, double>>> edges(x.size());
+  for (int j = 1; j < 7; ++j) edges[0].emplace_back(j, j == 3 || j == 4 ? 1e-300 : 1.0);
+  for (int i = 1; i < 7; ++i) edges[i].emplace_back(0, 1.0);
+  for (const double coupling : {0.0, 0.05}) {
+    FitOptions o;
+    o.coupling = coupling;
+    FitSummary s;
+    const auto m = fit_metrics(x, edges, o, s);
+    ASSERT_TRUE(s.usable) << s.message;
+    EXPECT_EQ(s.restarted, 1) << s.message;
+    EXPECT_TRUE(std::isfinite(s.final_cost));
+    for (const Metric2& mi : m) EXPECT_TRUE(std::isfinite(mi.det()) && mi.det() > 0.0 && mi.a() > 0.0);
+    const core::Principal p = m[0].principal();
+    if (coupling == 0.0) {
+      EXPECT_NEAR(p.h1, p.h2, 1e-12 * p.h1);
+    }
+  }
+}
+
 TEST(MetricFit, TheHuberLossKeepsAWildTargetFromPullingTheFitAndTheCostIsItsSum) {
   // Exact targets of a known metric on every edge but one per node, which asks for 1e6
   // times the squared length: its log residual is log(1e6) = 13.8, which the Huber loss

@@ -26,6 +26,7 @@ struct LevelRecord {
   std::vector<std::size_t> alpha_histogram, nc_histogram;  // interior nodes (connectivity.hpp)
   double fit_initial_cost = 0, fit_final_cost = 0, fit_seconds = 0;
   int fit_iterations = 0;
+  int fit_restarted = 0;              // node fits not finite, kept at their starting metric
   bool fit_ran = true;                // false: the next metric needed no fit (an isotropic metric sized by the defect)
   std::size_t anisotropic_nodes = 0;  // next-level metrics with h1/h2 >= 10
   double max_stretch = 1.0;           // largest h1/h2 of the next-level metrics
