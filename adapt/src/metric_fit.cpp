@@ -92,7 +92,7 @@ NodeResult solve_node(const std::vector<FitEdge>& edges, const std::vector<std::
 // stretch drive S far out). Returns whether S is finite and exp(S), as computed, positive
 // definite: past a log stretch of about 18 it rounds to a singular or indefinite matrix
 // (the clamp can leave S = [[-50, 50], [50, -50]]), whose lengths have no logarithm.
-bool clamp_finite(double* si, int dim) {
+bool clamp_usable(double* si, int dim) {
   for (int k = 0; k < dim; ++k) {
     if (!std::isfinite(si[k])) return false;
     si[k] = std::clamp(si[k], -50.0, 50.0);
@@ -140,7 +140,8 @@ std::vector<core::Metric2> fit_metrics(int n, const EdgeFrames& frames, const st
   // in an order that depends on the threads, and the reported cost would change in its last
   // bits with the thread count.
   std::vector<double> initial(static_cast<std::size_t>(n), 0.0), final_cost(static_cast<std::size_t>(n), 0.0);
-  // A node whose fit comes back not finite keeps this starting metric (counted, reported);
+  // A node whose fit comes back not finite, or not positive definite as computed, goes back
+  // to this starting metric (counted, reported);
   // the fit is unusable only when a start is not finite (targets that are not).
   const std::vector<double> start = params;
   int iterations = 0, unusable = 0, restarted = 0;
@@ -177,7 +178,7 @@ std::vector<core::Metric2> fit_metrics(int n, const EdgeFrames& frames, const st
         }
       }
       const NodeResult s = dim == 3 ? solve_node<3>(fe, others, options, si) : solve_node<1>(fe, others, options, si);
-      const bool finite = clamp_finite(si, dim) && std::isfinite(s.final_cost);
+      const bool finite = clamp_usable(si, dim) && std::isfinite(s.final_cost);
       if (!finite) {
         for (int k = 0; k < dim; ++k) si[k] = start[static_cast<std::size_t>(i) * dim + static_cast<std::size_t>(k)];
         ++restarted;

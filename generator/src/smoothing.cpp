@@ -25,6 +25,7 @@ namespace {
 // One node's smoothing test against the cloud as it stands: the boxes of the index it read
 // and, when the move is accepted, where to.
 struct SmoothTest {
+  bool made = false;  // made at the chunk's start (the node was alive and not skipped then)
   core::Box2 read;
   bool move = false;
   Vec2 target = Vec2::Zero();
@@ -95,7 +96,6 @@ std::size_t smooth_points(WorkCloud& cloud, double r, int sweeps, double min_dis
   // id order where nothing they read has changed since, else made again: the sweep's
   // Gauss-Seidel result on any thread count.
   std::vector<SmoothTest> look(kLookChunk);
-  std::vector<char> looked(kLookChunk, 0);
   const bool parallel = cloud.field().thread_safe();
   for (int sweep = 0; sweep < sweeps; ++sweep) {
     std::size_t sweep_moves = 0;
@@ -104,21 +104,24 @@ std::size_t smooth_points(WorkCloud& cloud, double r, int sweeps, double min_dis
         count, parallel,
         [&](std::size_t k, std::size_t slot) {
           const int p = first + static_cast<int>(k);
-          looked[slot] = cloud.alive(p) && !skipped(k);
+          SmoothTest& t = look[slot];
+          t.made = cloud.alive(p) && !skipped(k);
           // A test that throws here is made again in order, where the sequential sweep
           // would make it (its target depends on the neighbours' places).
-          if (looked[slot]) try {
-              test_smoothing(cloud, p, r, min_distance, look[slot]);
+          if (t.made) try {
+              test_smoothing(cloud, p, r, min_distance, t);
             } catch (...) {
-              looked[slot] = 0;
+              t.made = false;
             }
         },
         [&](std::size_t k, std::size_t slot) {
           if (slot == 0) chunk_version = cloud.index_version();  // the looks saw this version
           const int p = first + static_cast<int>(k);
-          if (!cloud.alive(p) || skipped(k)) return;
           SmoothTest& t = look[slot];
-          if (!looked[slot] || cloud.index_changed_since(t.read, chunk_version)) test_smoothing(cloud, p, r, min_distance, t);
+          // A node tested at the chunk's start is not skipped now either (what it read can
+          // only have changed more since); the others are asked again.
+          if (!t.made && (!cloud.alive(p) || skipped(k))) return;
+          if (!t.made || cloud.index_changed_since(t.read, chunk_version)) test_smoothing(cloud, p, r, min_distance, t);
           tested[k] = cloud.index_version();
           read[k] = t.read;
           if (!t.move) return;

@@ -27,7 +27,7 @@ struct FitSummary {
   double seconds = 0.0;
   bool usable = false;
   bool ran = true;    // false: no fit was needed (an isotropic metric sized by the defect)
-  int restarted = 0;  // node fits that came back not finite and kept their starting metric
+  int restarted = 0;  // node fits not finite or not positive definite, restarted from their starting metric
   std::string message;
 
   // One line: "fit: cost 12.3 -> 4.56 in 7 iterations, 0.21 s" (or "fit failed: ...").
