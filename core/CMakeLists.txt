@@ -14,5 +14,5 @@ add_library(mfp_core
 configure_file(version/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/include/mfp/version.hpp @ONLY)
 target_include_directories(mfp_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                                        $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>)
-target_link_libraries(mfp_core PUBLIC Eigen3::Eigen PRIVATE nanoflann::nanoflann)
+target_link_libraries(mfp_core PUBLIC Eigen3::Eigen PRIVATE nanoflann::nanoflann OpenMP::OpenMP_CXX)
 mfp_set_warnings(mfp_core)

@@ -3,6 +3,7 @@
 #include "mfp/core/error.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <limits>
 
 namespace mfp::core {
@@ -17,24 +18,89 @@ PointIndex::PointIndex(const Box2& bounds, int bucket_size) : bucket_size_(bucke
   nodes_.push_back(std::move(root));
 }
 
+PointIndex::PointIndex(const Box2& bounds, const std::vector<Vec2>& points, int bucket_size) : PointIndex(bounds, bucket_size) {
+  const std::size_t n = points.size();
+  if (n == 0) return;
+  std::vector<int> ids(n), scratch(n);
+  for (std::size_t i = 0; i < n; ++i) ids[i] = static_cast<int>(i);
+  // The cells down to depth 3 (at most 64 subtrees) in order, then their subtrees in
+  // parallel, each into its own nodes, appended in the subtrees' order (not the threads').
+  constexpr int kSplitDepth = 3;
+  std::vector<Pending> pending;
+  build(nodes_, 0, points, ids, scratch, 0, n, 0, kSplitDepth, &pending);
+  std::vector<std::vector<Node>> parts(pending.size());
+  const long count = static_cast<long>(pending.size());
+#pragma omp parallel for schedule(dynamic, 1)
+  for (long k = 0; k < count; ++k) {
+    const Pending& job = pending[static_cast<std::size_t>(k)];
+    std::vector<Node>& part = parts[static_cast<std::size_t>(k)];
+    part.push_back(Node{nodes_[job.node].box, -1, nodes_[job.node].depth, 0, {}});
+    // ids and scratch are shared, but each job touches only its own range [begin, end).
+    build(part, 0, points, ids, scratch, job.begin, job.end, job.created, kMaxDepth + 1, nullptr);
+  }
+  std::size_t total = nodes_.size();
+  for (const auto& part : parts) total += part.size() - 1;
+  nodes_.reserve(total);
+  for (std::size_t k = 0; k < pending.size(); ++k) {
+    std::vector<Node>& part = parts[k];
+    // part[0] takes the pending slot; part[j > 0] goes to base + j - 1.
+    const int base = static_cast<int>(nodes_.size());
+    for (Node& node : part)
+      if (node.first_child >= 0) node.first_child += base - 1;
+    nodes_[pending[k].node] = std::move(part[0]);
+    for (std::size_t j = 1; j < part.size(); ++j) nodes_.push_back(std::move(part[j]));
+  }
+  size_ = n;
+  version_ = n;
+}
+
+void PointIndex::build(std::vector<Node>& nodes, int index, const std::vector<Vec2>& points, std::vector<int>& ids,
+                       std::vector<int>& scratch, std::size_t begin, std::size_t end, std::uint64_t created, int stop,
+                       std::vector<Pending>* pending) const {
+  // Inserted in id order, the cell's stamp is the version of its last point's insertion
+  // (its id + 1), or of its creation when later.
+  const std::size_t count = end - begin;
+  nodes[index].changed = count > 0 ? std::max<std::uint64_t>(created, static_cast<std::uint64_t>(ids[end - 1]) + 1) : created;
+  const int depth = nodes[index].depth;
+  if (static_cast<int>(count) <= bucket_size_ || depth >= kMaxDepth) {
+    // The capacity that insertions one by one would have left (growth by doubling), so that
+    // later insertions into the leaf cost what they would there.
+    nodes[index].entries.reserve(std::bit_ceil(count));
+    for (std::size_t k = begin; k < end; ++k) nodes[index].entries.push_back({points[static_cast<std::size_t>(ids[k])], ids[k]});
+    return;
+  }
+  if (depth >= stop) {
+    pending->push_back({index, begin, end, created});
+    return;
+  }
+  // The cell split when its (bucket_size + 1)-th point arrived: its children date from then.
+  const std::uint64_t split_version = static_cast<std::uint64_t>(ids[begin + static_cast<std::size_t>(bucket_size_)]) + 1;
+  const Box2 box = nodes[index].box;
+  const Vec2 mid = 0.5 * (box.lo + box.hi);
+  // A stable partition of the ids by quadrant (each child's ids stay increasing).
+  std::size_t start[5] = {0, 0, 0, 0, 0};
+  for (std::size_t k = begin; k < end; ++k) ++start[quadrant(box, points[static_cast<std::size_t>(ids[k])]) + 1];
+  for (int q = 0; q < 4; ++q) start[q + 1] += start[q];
+  std::size_t fill[4] = {start[0], start[1], start[2], start[3]};
+  for (std::size_t k = begin; k < end; ++k) scratch[begin + fill[quadrant(box, points[static_cast<std::size_t>(ids[k])])]++] = ids[k];
+  std::copy(scratch.begin() + static_cast<std::ptrdiff_t>(begin), scratch.begin() + static_cast<std::ptrdiff_t>(end),
+            ids.begin() + static_cast<std::ptrdiff_t>(begin));
+  const int first = static_cast<int>(nodes.size());
+  for (int k = 0; k < 4; ++k) {
+    Node child;
+    child.box.lo = Vec2((k & 1) ? mid.x() : box.lo.x(), (k & 2) ? mid.y() : box.lo.y());
+    child.box.hi = Vec2((k & 1) ? box.hi.x() : mid.x(), (k & 2) ? box.hi.y() : mid.y());
+    child.depth = depth + 1;
+    nodes.push_back(std::move(child));
+  }
+  nodes[index].first_child = first;
+  for (int k = 0; k < 4; ++k)
+    build(nodes, first + k, points, ids, scratch, begin + start[k], begin + start[k + 1], split_version, stop, pending);
+}
+
 int PointIndex::quadrant(const Box2& box, const Vec2& p) {
   const Vec2 mid = 0.5 * (box.lo + box.hi);
   return (p.x() >= mid.x() ? 1 : 0) + (p.y() >= mid.y() ? 2 : 0);
-}
-
-int PointIndex::leaf_for(const Vec2& p) const {
-  int index = 0;
-  while (nodes_[index].first_child >= 0) index = nodes_[index].first_child + quadrant(nodes_[index].box, p);
-  return index;
-}
-
-void PointIndex::mark_changed(const Vec2& p) {
-  int index = 0;
-  nodes_[0].changed = version_;
-  while (nodes_[index].first_child >= 0) {
-    index = nodes_[index].first_child + quadrant(nodes_[index].box, p);
-    nodes_[index].changed = version_;
-  }
 }
 
 bool PointIndex::changed_since(const Box2& box, std::uint64_t v) const {
@@ -72,25 +138,40 @@ void PointIndex::split(int node_index) {
 
 void PointIndex::insert(int id, const Vec2& p) {
   ++version_;
-  int leaf = leaf_for(p);
-  nodes_[leaf].entries.push_back({p, id});
-  ++size_;
-  while (static_cast<int>(nodes_[leaf].entries.size()) > bucket_size_ && nodes_[leaf].depth < kMaxDepth) {
-    split(leaf);
-    leaf = leaf_for(p);
+  // One descent, stamping the path with the new version (a split's children carry it from
+  // their creation, so the path to the leaf that finally takes p is stamped as well).
+  int index = 0;
+  nodes_[0].changed = version_;
+  while (nodes_[index].first_child >= 0) {
+    index = nodes_[index].first_child + quadrant(nodes_[index].box, p);
+    nodes_[index].changed = version_;
   }
-  mark_changed(p);
+  nodes_[index].entries.push_back({p, id});
+  ++size_;
+  while (static_cast<int>(nodes_[index].entries.size()) > bucket_size_ && nodes_[index].depth < kMaxDepth) {
+    split(index);
+    index = nodes_[index].first_child + quadrant(nodes_[index].box, p);
+  }
 }
 
 void PointIndex::remove(int id, const Vec2& p) {
-  Node& leaf = nodes_[leaf_for(p)];
-  for (std::size_t i = 0; i < leaf.entries.size(); ++i) {
-    if (leaf.entries[i].id == id) {
-      leaf.entries[i] = leaf.entries.back();
-      leaf.entries.pop_back();
+  // The path to p's leaf, kept for the stamp (depth <= kMaxDepth).
+  int path[kMaxDepth + 1];
+  int depth = 0;
+  int index = 0;
+  path[depth++] = 0;
+  while (nodes_[index].first_child >= 0) {
+    index = nodes_[index].first_child + quadrant(nodes_[index].box, p);
+    path[depth++] = index;
+  }
+  std::vector<Entry>& entries = nodes_[index].entries;
+  for (std::size_t i = 0; i < entries.size(); ++i) {
+    if (entries[i].id == id) {
+      entries[i] = entries.back();
+      entries.pop_back();
       --size_;
       ++version_;
-      mark_changed(p);
+      for (int k = 0; k < depth; ++k) nodes_[path[k]].changed = version_;
       return;
     }
   }

@@ -40,8 +40,7 @@ NodeQuality measure_quality(const core::PointCloud& cloud, const std::vector<cor
   if (cloud.size() == 0) return out;
   core::Box2 bounds;
   for (const auto& p : cloud.uv) bounds.extend(p);
-  core::PointIndex index(bounds.inflated(1e-9 * (1.0 + bounds.diagonal())));
-  for (std::size_t i = 0; i < cloud.size(); ++i) index.insert(static_cast<int>(i), cloud.uv[i]);
+  const core::PointIndex index(bounds.inflated(1e-9 * (1.0 + bounds.diagonal())), cloud.uv);
   const core::SegmentIndex segments(boundary);
   // Each node's measure reads the cloud only: in parallel, the same numbers on any thread count.
   const long n = static_cast<long>(cloud.size());

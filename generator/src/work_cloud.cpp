@@ -90,8 +90,8 @@ void WorkCloud::compact_in_space_order() {
   pos_ = std::move(pos);
   metric_ = std::move(metric);
   alive_.assign(pos_.size(), 1);
-  index_ = core::PointIndex(bounds_);
-  for (std::size_t i = 0; i < pos_.size(); ++i) index_.insert(static_cast<int>(i), pos_[i]);
+  index_ = core::PointIndex(bounds_);  // the old tree's memory back first, for the new one to reuse
+  index_ = core::PointIndex(bounds_, pos_);
 }
 
 core::PointCloud WorkCloud::extract(const core::PointCloud& boundary_cloud) const {

@@ -178,5 +178,51 @@ TEST(PointIndex, ABoxUnchangedSinceAVersionQueriesAsItDidThen) {
   EXPECT_GT(unchanged, 200);
 }
 
+// The bulk build is the index that insertions in id order make: every box query visits the
+// same ids in the same order, and changed_since answers alike for every version, also after
+// the same removals and insertions on both (graded points with duplicates, which push
+// leaves to the depth limit, on any thread count: the test runs with the suite's threads).
+TEST(PointIndex, ABulkBuildIsTheIndexThatInsertionsInIdOrderMake) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  PointIndex one_by_one(unit_square(), 8);
+  std::vector<Vec2> pts = insert_graded(one_by_one, rng, 30000, true);
+  for (int k = 0; k < 40; ++k) {  // a cluster of one point repeated past the bucket size
+    pts.push_back(Vec2(0.25, 0.75));
+    one_by_one.insert(static_cast<int>(pts.size()) - 1, pts.back());
+  }
+  PointIndex bulk(unit_square(), pts, 8);
+  ASSERT_EQ(bulk.size(), one_by_one.size());
+  ASSERT_EQ(bulk.version(), one_by_one.version());
+  auto ordered = [](const PointIndex& index, const Box2& box) {
+    std::vector<int> ids;
+    index.query_box(box, [&](int id, const Vec2&) { ids.push_back(id); });
+    return ids;
+  };
+  auto compare = [&](const char* when) {
+    for (int q = 0; q < 300; ++q) {
+      const Box2 box = Box2::around(Vec2(u(rng), u(rng)), 0.05 * u(rng), 0.05 * u(rng));
+      ASSERT_EQ(ordered(bulk, box), ordered(one_by_one, box)) << when << ", box " << q;
+      const auto v = static_cast<std::uint64_t>(u(rng) * static_cast<double>(bulk.version()));
+      ASSERT_EQ(bulk.changed_since(box, v), one_by_one.changed_since(box, v)) << when << ", box " << q << ", version " << v;
+    }
+    const Box2 cluster = Box2::around(Vec2(0.25, 0.75), 1e-12, 1e-12);
+    ASSERT_EQ(ordered(bulk, cluster), ordered(one_by_one, cluster)) << when;
+  };
+  compare("built");
+  for (int k = 0; k < 200; ++k) {
+    const int id = static_cast<int>(u(rng) * 30000.0) % 30000;
+    bulk.remove(id, pts[id]);
+    one_by_one.remove(id, pts[id]);
+    pts[id] += Vec2(0.01 * (u(rng) - 0.5), 0.01 * (u(rng) - 0.5));
+    bulk.insert(id, pts[id]);
+    one_by_one.insert(id, pts[id]);
+  }
+  compare("after moves");
+  PointIndex empty(unit_square(), std::vector<Vec2>{}, 8);
+  EXPECT_EQ(empty.size(), 0u);
+  EXPECT_TRUE(ordered(empty, unit_square()).empty());
+}
+
 }  // namespace
 }  // namespace mfp::core

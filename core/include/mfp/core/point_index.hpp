@@ -21,6 +21,12 @@ class PointIndex {
   // bounds: a box that holds every point ever inserted (points outside are clamped into
   // the root cell, which stays correct but slower).
   explicit PointIndex(const Box2& bounds, int bucket_size = 12);
+  // The index of points[i] with id i, for every i: the same index as inserting them one by
+  // one in id order into PointIndex(bounds, bucket_size) (the same cells, each leaf's ids in
+  // increasing order, the same versions and change stamps, so every query and changed_since
+  // answers alike), built top-down with its subtrees in parallel (OpenMP): a cell splits
+  // when it holds more than bucket_size points, whatever their order of arrival.
+  PointIndex(const Box2& bounds, const std::vector<Vec2>& points, int bucket_size = 12);
 
   void insert(int id, const Vec2& p);
   // Removes id, which must be stored at p (the position given at insertion).
@@ -119,10 +125,17 @@ class PointIndex {
     std::uint64_t changed = 0;  // the last version that changed this node's subtree
     std::vector<Entry> entries;
   };
-  int leaf_for(const Vec2& p) const;
-  // Stamps the path from the root to p's leaf with the current version.
-  void mark_changed(const Vec2& p);
   void split(int node_index);
+  // Fills nodes[index] (its box and depth set) and its subtree with the points ids[begin,
+  // end) (increasing), the cell created at version `created`; below depth `stop` the
+  // subtrees are left as leaves listed in `pending` (node index, begin, end, created).
+  struct Pending {
+    int node;
+    std::size_t begin, end;
+    std::uint64_t created;
+  };
+  void build(std::vector<Node>& nodes, int index, const std::vector<Vec2>& points, std::vector<int>& ids, std::vector<int>& scratch,
+             std::size_t begin, std::size_t end, std::uint64_t created, int stop, std::vector<Pending>* pending) const;
   static int quadrant(const Box2& box, const Vec2& p);
 
   std::vector<Node> nodes_;
