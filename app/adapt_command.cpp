@@ -113,6 +113,7 @@ RunOutcome adapt_run(const io::Case& c, const solver::Problem& problem, adapt::A
       columns.push_back({"err", &err});
     }
     columns.push_back({"est", &r.estimate});
+    if (exact && !r.truncation.empty()) columns.push_back({"tau", &r.truncation});
     const io::LevelRecord record = flags.timings ? io::level_record(r, exact) : io::without_timings(io::level_record(r, exact));
     folder.write_level(
         r, record, c.name + " " + mode + " level " + std::to_string(r.level) + ": " + std::to_string(r.cloud.size()) + " points", columns);

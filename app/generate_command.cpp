@@ -85,6 +85,7 @@ int run_solve(const std::string& path, const std::string& out_dir) {
       norms = solver::error_norms(sol.u, exact);
       columns.push_back({"uexact", &exact});
       columns.push_back({"err", &err});
+      if (!sol.truncation.empty()) columns.push_back({"tau", &sol.truncation});
       std::printf("errors: max %.3e (relative %.3e), rms %.3e (relative %.3e)\n", norms.max_abs, norms.max_rel, norms.rms_abs,
                   norms.rms_rel);
     }

@@ -119,6 +119,7 @@ std::string solve_and_estimate_level(LevelResult& r, const AdaptInputs& in, cons
   r.t_estimate = seconds_estimate;
   r.solve = es.solution.summary;
   r.uh = std::move(es.solution.u);
+  r.truncation = std::move(es.solution.truncation);
   r.defect_rows_skipped = es.rows_skipped;
   r.defect = std::move(es.defect);
   const std::size_t n = r.cloud.size();

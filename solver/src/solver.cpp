@@ -984,13 +984,43 @@ bool least_squares_chosen(const SolverOptions& options, const System& sys) {
   return false;
 }
 
+// The collocated rows' residual at the exact solution, per node (Solution::truncation);
+// each process has its own rows, every process gets all of them.
+std::vector<double> row_truncation(const core::PointCloud& cloud, const Problem& problem, const System& sys) {
+  if (!problem.exact || sys.data.mean_fixed) return {};
+  const auto n = static_cast<Eigen::Index>(sys.n_nodes);
+  // Ghost unknowns (flux conditions) have no exact value: the rows that read one get nan.
+  Eigen::VectorXd u = Eigen::VectorXd::Zero(sys.n_unknowns);
+  std::vector<char> reads_ghost(static_cast<std::size_t>(n), 0);
+  for (Eigen::Index col = n; col < sys.A.cols(); ++col)
+    for (Eigen::SparseMatrix<double>::InnerIterator it(sys.A, col); it; ++it)
+      if (it.row() < n && it.value() != 0.0) reads_ghost[static_cast<std::size_t>(it.row())] = 1;
+  try {
+    for (Eigen::Index i = 0; i < n; ++i) u(i) = problem.exact(cloud.uv[static_cast<std::size_t>(i)]);
+  } catch (const std::exception&) {
+    return {};  // not evaluable at every node (every process evaluates all of them alike)
+  }
+  const Eigen::VectorXd residual = (sys.A * u - sys.rhs).head(n);
+  // NaN where the owner collocates no PDE: it survives the sum of the others' zeros.
+  std::vector<double> out(static_cast<std::size_t>(n), 0.0);
+  for (int r = 0; r < sys.n_nodes; ++r) {
+    if (!sys.part.owns(r)) continue;
+    out[static_cast<std::size_t>(r)] = sys.fixed[r] || sys.failed[r] || sys.corner_value[r] || reads_ghost[static_cast<std::size_t>(r)]
+                                           ? std::numeric_limits<double>::quiet_NaN()
+                                           : residual(r) / sys.scale(r);
+  }
+  detail::sum_across(out);
+  return out;
+}
+
 // Assembles, factorises and solves; x holds every unknown (nodes, then ghosts). Without
 // keep_data the problem at the nodes (System::data, for a second assembly) is released
 // before the linear solver is set up.
 bool solve_system(const core::PointCloud& cloud, const Problem& problem, const SolverOptions& options, SolveSummary& s, System& sys,
-                  std::unique_ptr<detail::LinearSolver>& linear, Eigen::VectorXd& x, bool keep_data) {
+                  std::unique_ptr<detail::LinearSolver>& linear, Eigen::VectorXd& x, bool keep_data, std::vector<double>& truncation) {
   s.ranks = processes().size;
   if (!assemble(cloud, problem, options, s, sys, false)) return false;
+  truncation = row_truncation(cloud, problem, sys);  // before PETSc's set-up releases A
   if (least_squares_chosen(options, sys)) {
     if (!build_least_squares(cloud, problem, options, s, sys)) return false;
     Eigen::SparseMatrix<double>& normal = sys.ls->normal;
@@ -1024,7 +1054,7 @@ Solution solve(const core::PointCloud& cloud, const Problem& problem, const Solv
   System sys;
   std::unique_ptr<detail::LinearSolver> linear;
   Eigen::VectorXd x;
-  out.summary.converged = solve_system(cloud, problem, options, out.summary, sys, linear, x, false);
+  out.summary.converged = solve_system(cloud, problem, options, out.summary, sys, linear, x, false, out.truncation);
   out.u = node_values(x, cloud.size());
   return out;
 }
@@ -1036,7 +1066,7 @@ EstimatedSolution solve_and_estimate(const core::PointCloud& cloud, const Proble
   std::unique_ptr<detail::LinearSolver> linear;
   Eigen::VectorXd x;
   SolveSummary& s = out.solution.summary;
-  s.converged = solve_system(cloud, problem, options, s, sys, linear, x, true);
+  s.converged = solve_system(cloud, problem, options, s, sys, linear, x, true, out.solution.truncation);
   out.solution.u = node_values(x, cloud.size());
   if (!s.converged) return out;
   // Defect correction: the higher-order operator L3 applied to uh gives the defect

@@ -16,6 +16,7 @@
 #include <sys/wait.h>
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <map>
@@ -615,7 +616,26 @@ TEST(CliSolve, WritesSolutionColumnsAndErrors) {
   std::ifstream csv(dir / "out" / "cloud.csv");
   std::string header;
   std::getline(csv, header);
-  EXPECT_EQ(header, "id,kind,x,y,z,pu,pv,m11,m12,m22,curve,nx,ny,alpha,nc,uh,uexact,err,patch");
+  EXPECT_EQ(header, "id,kind,x,y,z,pu,pv,m11,m12,m22,curve,nx,ny,alpha,nc,uh,uexact,err,tau,patch");
+  // tau: nan at the Dirichlet nodes (the outer curve), a number at most interior ones
+  // (nan only where a row reads the hole's ghost nodes).
+  std::string line;
+  int interior = 0, finite = 0, dirichlet = 0;
+  while (std::getline(csv, line)) {
+    std::vector<std::string> f;
+    std::stringstream row(line);
+    for (std::string cell; std::getline(row, cell, ',');) f.push_back(cell);
+    ASSERT_GE(f.size(), 19u) << line;
+    if (f[1] == "interior") {
+      ++interior;
+      if (f[18] != "nan" && std::isfinite(std::stod(f[18]))) ++finite;
+    } else if (f[10] == "outer") {
+      ++dirichlet;
+      EXPECT_EQ(f[18], "nan") << line;
+    }
+  }
+  EXPECT_GT(dirichlet, 0);
+  EXPECT_GT(finite, interior * 9 / 10);
 }
 
 TEST(CliSolve, NumericalFailureExitsThreeAndWritesNothing) {

@@ -65,6 +65,45 @@ std::vector<SolveRun> refine(const std::string& case_file, const std::string& fr
   return runs;
 }
 
+// Solution::truncation, the rows' residual at the exact solution: zero (to rounding) where
+// the solution is a quadratic, which every row reproduces; nan where no PDE is collocated
+// (the Dirichlet nodes); and falling with the spacing for a smooth solution.
+TEST(SolverTruncation, IsZeroForAQuadraticNanAtDirichletNodesAndFallsWithTheSpacing) {
+  const std::string text = slurp(test::source_path("cases/solver/poisson-square.yaml"));
+  auto run = [&](const std::string& h, const std::string& source, const std::string& exact) {
+    std::string t = text;
+    for (const auto& [from, to] : {std::pair<std::string, std::string>{"h: 0.02", "h: " + h},
+                                   {"\"2*pi^2*sin(pi*x)*sin(pi*y)\"", source},
+                                   {"\"sin(pi*x)*sin(pi*y)\"", exact}}) {
+      const auto at = t.find(from);
+      EXPECT_NE(at, std::string::npos) << from;
+      if (at != std::string::npos) t.replace(at, from.size(), to);
+    }
+    const auto dir = test::temp_dir("solver-truncation");
+    const io::Case c = io::read_case(test::write_file(dir / "case.yaml", t));
+    const generator::GeneratedCloud g = generator::generate(c.flat().domain, *c.flat().metric.field, c.generator);
+    const solver::Solution s = solver::solve(g.cloud, io::make_problem(c), c.solver);
+    EXPECT_TRUE(s.summary.converged) << s.summary.message;
+    EXPECT_EQ(s.truncation.size(), g.cloud.size());
+    double largest = 0.0;
+    for (std::size_t i = 0; i < std::min(s.truncation.size(), g.cloud.size()); ++i) {
+      if (g.cloud.kind[i] == core::NodeKind::Interior) {
+        EXPECT_TRUE(std::isfinite(s.truncation[i])) << i;
+        largest = std::max(largest, std::abs(s.truncation[i]));
+      } else {
+        EXPECT_TRUE(std::isnan(s.truncation[i])) << i;
+      }
+    }
+    return largest;
+  };
+  // u = x^2 + 2 y^2 - x y, -Laplace(u) = -6.
+  EXPECT_LT(run("0.05", "\"-6\"", "\"x^2 + 2*y^2 - x*y\""), 1e-9);
+  const double coarse = run("0.05", "\"2*pi^2*sin(pi*x)*sin(pi*y)\"", "\"sin(pi*x)*sin(pi*y)\"");
+  const double fine = run("0.025", "\"2*pi^2*sin(pi*x)*sin(pi*y)\"", "\"sin(pi*x)*sin(pi*y)\"");
+  EXPECT_GT(coarse, 1e-4);
+  EXPECT_LT(fine, 0.7 * coarse) << coarse << " " << fine;  // first order at worst (irregular stencils)
+}
+
 TEST(SolverConvergence, PoissonOnTheUnitSquareIsSecondOrder) {
   const auto runs = refine("cases/solver/poisson-square.yaml", "h: 0.02", {"h: 0.04", "h: 0.02", "h: 0.01", "h: 0.005"});
   const double order = fitted_order(runs);

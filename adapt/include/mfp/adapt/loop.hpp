@@ -29,6 +29,7 @@ struct LevelResult {
   std::vector<double> uh_corrected;  // uh + the defect-correction error estimate (higher order)
   std::vector<double> estimate;      // |uh_corrected - uh|, the nodal error estimate
   std::vector<double> defect;        // f - L3 uh where the PDE is collocated, NaN elsewhere
+  std::vector<double> truncation;    // the rows' residual at the exact solution (solver::Solution::truncation)
   std::size_t defect_rows_skipped = 0;
   std::vector<double> exact;            // empty without an exact solution
   double err_max = 0.0, err_rms = 0.0;  // true errors (exact known)

@@ -65,6 +65,13 @@ struct SolveSummary {
 struct Solution {
   std::vector<double> u;
   SolveSummary summary;
+  // With an exact solution (flat domains): each collocated PDE row's residual at it, (A u -
+  // b)_i in the units of f, the scheme's truncation error at node i (NaN where no PDE is
+  // collocated: Dirichlet nodes, rows left empty, flux corners' value rows, and rows that
+  // read a flux condition's ghost unknown, which has no exact value). Empty without one and
+  // on surfaces. Least-squares collocation: the rows of the solve's own stencils
+  // (docs/outputs.md, cloud.csv's `tau`).
+  std::vector<double> truncation;
 };
 
 // Throws core::InputError for bad problem data (k <= 0 at a node, a boundary curve with no
