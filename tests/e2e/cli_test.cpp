@@ -613,25 +613,20 @@ TEST(CliSolve, WritesSolutionColumnsAndErrors) {
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_NE(r.out.find("errors: max "), std::string::npos) << r.out;
   for (const char* f : {"cloud.csv", "solution.vtu", "summary.json"}) EXPECT_TRUE(std::filesystem::exists(dir / "out" / f));
-  std::ifstream csv(dir / "out" / "cloud.csv");
   std::string header;
-  std::getline(csv, header);
+  const auto rows = test::csv_rows(dir / "out" / "cloud.csv", &header);
   EXPECT_EQ(header, "id,kind,x,y,z,pu,pv,m11,m12,m22,curve,nx,ny,alpha,nc,uh,uexact,err,tau,patch");
   // tau: nan at the Dirichlet nodes (the outer curve), a number at most interior ones
   // (nan only where a row reads the hole's ghost nodes).
-  std::string line;
   int interior = 0, finite = 0, dirichlet = 0;
-  while (std::getline(csv, line)) {
-    std::vector<std::string> f;
-    std::stringstream row(line);
-    for (std::string cell; std::getline(row, cell, ',');) f.push_back(cell);
-    ASSERT_GE(f.size(), 19u) << line;
+  for (const auto& f : rows) {
+    ASSERT_GE(f.size(), 19u);
     if (f[1] == "interior") {
       ++interior;
       if (f[18] != "nan" && std::isfinite(std::stod(f[18]))) ++finite;
     } else if (f[10] == "outer") {
       ++dirichlet;
-      EXPECT_EQ(f[18], "nan") << line;
+      EXPECT_EQ(f[18], "nan") << f[0];
     }
   }
   EXPECT_GT(dirichlet, 0);

@@ -19,7 +19,8 @@ struct SolveRun {
   std::size_t nodes = 0;
   solver::ErrorNorms errors;
   solver::SolveSummary summary;
-  std::vector<double> uh, exact;
+  std::vector<double> uh, exact, truncation;
+  std::vector<core::NodeKind> kind;
 };
 
 std::string slurp(const std::string& path) {
@@ -39,6 +40,8 @@ SolveRun run_text(const std::string& text, const std::string& name) {
   r.nodes = g.cloud.size();
   r.summary = s.summary;
   r.uh = s.u;
+  r.truncation = s.truncation;
+  r.kind = g.cloud.kind;
   r.exact = io::exact_at(c, g.cloud);
   r.errors = solver::error_norms(s.u, r.exact);
   return r;
@@ -79,15 +82,12 @@ TEST(SolverTruncation, IsZeroForAQuadraticNanAtDirichletNodesAndFallsWithTheSpac
       EXPECT_NE(at, std::string::npos) << from;
       if (at != std::string::npos) t.replace(at, from.size(), to);
     }
-    const auto dir = test::temp_dir("solver-truncation");
-    const io::Case c = io::read_case(test::write_file(dir / "case.yaml", t));
-    const generator::GeneratedCloud g = generator::generate(c.flat().domain, *c.flat().metric.field, c.generator);
-    const solver::Solution s = solver::solve(g.cloud, io::make_problem(c), c.solver);
+    const SolveRun s = run_text(t, "truncation");
     EXPECT_TRUE(s.summary.converged) << s.summary.message;
-    EXPECT_EQ(s.truncation.size(), g.cloud.size());
+    EXPECT_EQ(s.truncation.size(), s.nodes);
     double largest = 0.0;
-    for (std::size_t i = 0; i < std::min(s.truncation.size(), g.cloud.size()); ++i) {
-      if (g.cloud.kind[i] == core::NodeKind::Interior) {
+    for (std::size_t i = 0; i < std::min(s.truncation.size(), s.nodes); ++i) {
+      if (s.kind[i] == core::NodeKind::Interior) {
         EXPECT_TRUE(std::isfinite(s.truncation[i])) << i;
         largest = std::max(largest, std::abs(s.truncation[i]));
       } else {
