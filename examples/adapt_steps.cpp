@@ -41,8 +41,8 @@ int main() {
   const adp::AdaptOptions options;     // the defaults of mfp adapt
   sol::SolverOptions solver;           // quadratic basis, 12-node stencils
   sol::SolverOptions higher = solver;  // the estimate's operator L3 (as run_adaptive sets it)
-  higher.basis = options.estimate_operator_basis();
-  higher.stencil_size = options.estimate_operator_stencil();
+  higher.basis = options.estimate_operator_basis(solver.basis);
+  higher.stencil_size = options.estimate_operator_stencil(solver.basis);
   higher.weight_width = 0.3;
   const double h_min = 1e-9 * domain.size(), h_max = 0.1 * domain.size();
 

@@ -179,7 +179,7 @@ bool solve_broke_down(const std::vector<double>& uh, const std::vector<double>& 
 
 AdaptResult run_adaptive(const AdaptInputs& in, const std::function<void(const LevelResult&)>& on_level,
                          const std::function<void(const std::string&)>& log) {
-  const std::string invalid = in.adapt.validate();
+  const std::string invalid = in.adapt.validate(in.solver.basis);
   MFP_CHECK(invalid.empty(), "AdaptOptions: " + invalid);
   const AdaptOptions& o = in.adapt;
   const bool on_surface = in.model != nullptr;
@@ -195,8 +195,8 @@ AdaptResult run_adaptive(const AdaptInputs& in, const std::function<void(const L
   solver::SolverOptions higher = in.solver;
   // The defect's operator is applied, never inverted: wide weights on large stencils make it
   // the most accurate (docs/adapt.md, "The error estimate").
-  higher.basis = o.estimate_operator_basis();
-  higher.stencil_size = std::max(higher.stencil_size, o.estimate_operator_stencil());
+  higher.basis = o.estimate_operator_basis(in.solver.basis);
+  higher.stencil_size = std::max(higher.stencil_size, o.estimate_operator_stencil(in.solver.basis));
   higher.weight_width = 0.3;
   higher.area_weights = o.estimate_area_weights;
   const bool exact_known = on_surface ? static_cast<bool>(in.problem.surface.exact) : static_cast<bool>(in.problem.exact);
@@ -256,7 +256,8 @@ AdaptResult run_adaptive(const AdaptInputs& in, const std::function<void(const L
     if (stop.empty() && o.mode == Mode::Adaptive) {
       phase(level, "estimate");
       const std::vector<double>& values = o.estimator == Estimator::Exact && exact_known ? r.exact : r.uh_corrected;
-      NextMetrics next = next_metrics(r.cloud, values, r.defect, o, area, h_min, h_max, [&](const char* name) { phase(level, name); });
+      NextMetrics next = next_metrics(r.cloud, values, r.defect, o, area, h_min, h_max, solver::basis_degree(in.solver.basis),
+                                      [&](const char* name) { phase(level, name); });
       r.t_estimate += clock.seconds() - next.seconds_fit;
       r.t_fit = next.seconds_fit;
       r.fit = next.fit;

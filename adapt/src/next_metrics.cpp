@@ -16,12 +16,12 @@
 namespace mfp::adapt {
 
 std::vector<double> defect_densities(const core::PointCloud& cloud, const std::vector<double>& defect,
-                                     const std::vector<std::vector<int>>& neighbours) {
-  return defect_densities(cloud.metric, defect, neighbours);
+                                     const std::vector<std::vector<int>>& neighbours, int solve_degree) {
+  return defect_densities(cloud.metric, defect, neighbours, solve_degree);
 }
 
 std::vector<double> defect_densities(const std::vector<core::Metric2>& metrics, const std::vector<double>& defect,
-                                     const std::vector<std::vector<int>>& neighbours) {
+                                     const std::vector<std::vector<int>>& neighbours, int solve_degree) {
   const std::size_t n = metrics.size();
   // eta_i = |d_i| h_i^2: the local error the row's truncation error contributes.
   std::vector<double> eta(n, std::numeric_limits<double>::quiet_NaN());
@@ -49,9 +49,10 @@ std::vector<double> defect_densities(const std::vector<core::Metric2>& metrics, 
     add(i);
     for (int j : neighbours[i]) add(static_cast<std::size_t>(j));
     const double e = std::max(count > 0 ? std::sqrt(sum / count) : median, floor);
-    // eta ~ K h^3 (a truncation error of first order in h on irregular stencils):
-    // equidistributing eta asks h_new ~ h eta^(-1/3), density h_new^-2.
-    out[i] = std::sqrt(metrics[i].det()) * std::pow(e, 2.0 / 3.0);
+    // eta ~ K h^(p+1) (a truncation error of order p - 1 in h on irregular stencils, p the
+    // solve's degree; K h^3 for the quadratic basis): equidistributing eta asks
+    // h_new ~ h eta^(-1/(p+1)), density h_new^-2.
+    out[i] = std::sqrt(metrics[i].det()) * std::pow(e, 2.0 / (solve_degree + 1));
   }
   return out;
 }
@@ -104,7 +105,7 @@ core::Metric2 minimax_shape(const CubicForm& form, const core::Metric2& shape, d
 }
 
 NextMetrics next_metrics(const core::PointCloud& cloud, const std::vector<double>& values, const std::vector<double>& defect,
-                         const AdaptOptions& o, double domain_area, double h_min, double h_max,
+                         const AdaptOptions& o, double domain_area, double h_min, double h_max, int solve_degree,
                          const std::function<void(const char*)>& on_phase) {
   NextMetrics out;
   core::Stopwatch clock;
@@ -178,7 +179,7 @@ NextMetrics next_metrics(const core::PointCloud& cloud, const std::vector<double
     for (double& a : area) a *= domain_area / area_sum;
   const double target = o.growth * static_cast<double>(n);
   if (by_defect) {
-    const std::vector<double> density = defect_densities(now, defect, neighbours);
+    const std::vector<double> density = defect_densities(now, defect, neighbours, solve_degree);
     // With the third-derivative forms, each shape's stretch is the minimax one (minimax_shape).
     const bool minimax = anisotropic && !forms.empty();
 #pragma omp parallel for schedule(dynamic, 256)

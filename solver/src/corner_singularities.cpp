@@ -162,8 +162,8 @@ std::optional<Eigen::MatrixXd> fit_with_columns(const std::vector<core::Vec2>& p
     double wj = weight(x.norm());
     if (!node_weights.empty()) wj *= node_weights[static_cast<std::size_t>(j)];
     sqrt_w(j) = std::sqrt(wj);
-    double row[15];
-    monomials(x.x(), x.y(), row);
+    double row[kMaxBasisSize];
+    monomials(x.x(), x.y(), m, row);
     for (int a = 0; a < m; ++a) B(j, a) = sqrt_w(j) * row[a];
     for (int q = 0; q < k; ++q) B(j, m + q) = sqrt_w(j) * S(j, q);
   }

@@ -10,7 +10,7 @@ namespace mfp::solver {
 
 namespace {
 
-using Small = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor, 15, 15>;
+using Small = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor, kMaxBasisSize, kMaxBasisSize>;
 
 // The largest eigenvalue of a symmetric matrix: Householder tridiagonalisation, then
 // Newton's method on the characteristic polynomial of the tridiagonal matrix T (its
@@ -65,6 +65,10 @@ double condition_of(const Small& r, const Small& r_inverse) {
       return condition_in<Eigen::Matrix<double, 10, 10>>(r, r_inverse);
     case 15:
       return condition_in<Eigen::Matrix<double, 15, 15>>(r, r_inverse);
+    case 21:
+      return condition_in<Eigen::Matrix<double, 21, 21>>(r, r_inverse);
+    case 28:
+      return condition_in<Eigen::Matrix<double, 28, 28>>(r, r_inverse);
     default:
       return condition_in<Small>(r, r_inverse);
   }
@@ -101,14 +105,14 @@ WlsFit wls_fit(const std::vector<core::Vec2>& points, const core::Metric2& metri
     double w = weight(d);
     if (!node_weights.empty()) w *= node_weights[static_cast<std::size_t>(j)];
     sqrt_w[j] = std::sqrt(w);
-    double row[15];
-    monomials(x, y, row);
+    double row[kMaxBasisSize];
+    monomials(x, y, m, row);
     for (int k = 0; k < m; ++k) bj[k] = sqrt_w[j] * row[k];
   }
   // B = Q R by classical Gram-Schmidt with a second pass (orthogonal Q to working precision
   // for any condition number the solver accepts), Q overwriting B.
   Small R = Small::Zero(m, m);
-  double dots[15];
+  double dots[kMaxBasisSize];
   for (int k = 0; k < m; ++k) {
     for (int pass = 0; pass < 2; ++pass) {
       std::fill(dots, dots + k, 0.0);
@@ -186,11 +190,17 @@ Eigen::Matrix<double, kDerivatives, Eigen::Dynamic> centre_derivatives(const Eig
   return out;
 }
 
-void monomials(double x, double y, double (&row)[15]) {
-  const double v[15] = {1.0,          x,         y,         x * x,         x * y,         y * y,         x * x * x,
-                        x * x * y,    x * y * y, y * y * y, x * x * x * x, x * x * x * y, x * x * y * y, x * y * y * y,
-                        y * y * y * y};
-  std::copy(v, v + 15, row);
+void monomials(double x, double y, int m, double (&row)[kMaxBasisSize]) {
+  // Degree by degree, x^(d - i) y^i as x * ... * x * y * ... * y from the left (the rounding
+  // of the written-out products).
+  int k = 0;
+  for (int d = 0; k < m; ++d)
+    for (int i = 0; i <= d && k < m; ++i, ++k) {
+      double v = 1.0;
+      for (int a = 0; a < d - i; ++a) v *= x;
+      for (int b = 0; b < i; ++b) v *= y;
+      row[k] = v;
+    }
 }
 
 }  // namespace mfp::solver

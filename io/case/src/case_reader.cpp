@@ -438,7 +438,7 @@ class CaseReader {
       for (const char* name : names) all += std::string(all.empty() ? "" : ", ") + name;
       yaml_.fail(g[k], key, "unknown " + std::string(k) + " '" + v + "'; one of " + all);
     };
-    if (g["basis"]) o.basis = static_cast<solver::Basis>(choice("basis", {"quadratic", "cubic", "quartic"}));
+    if (g["basis"]) o.basis = static_cast<solver::Basis>(choice("basis", {"quadratic", "cubic", "quartic", "quintic", "sextic"}));
     if (g["linear_solver"])
       o.linear_solver = static_cast<solver::LinearSolverKind>(choice("linear_solver", {"auto", "direct", "iterative", "petsc"}));
     if (g["petsc_options"]) o.petsc_options = yaml_.string(g["petsc_options"], "solver.petsc_options");
@@ -501,7 +501,7 @@ class CaseReader {
       if (o.metric_order == 0) yaml_.fail(g["metric_order"], "adapt.metric_order", "metric_order = 0 must be 2 or 3");
     }
     if (g["estimate_basis"])
-      o.estimate_basis = pick("estimate_basis", {"cubic", "quartic"}) == 0 ? solver::Basis::Cubic : solver::Basis::Quartic;
+      o.estimate_basis = static_cast<solver::Basis>(pick("estimate_basis", {"cubic", "quartic", "quintic", "sextic"}) + 1);
     if (g["estimate_stencil"]) o.estimate_stencil = yaml_.small_integer(g["estimate_stencil"], "adapt.estimate_stencil");
     if (g["estimate_weights"]) o.estimate_area_weights = pick("estimate_weights", {"area", "plain"}) == 0;
     if (g["max_points"]) {
@@ -537,7 +537,7 @@ class CaseReader {
     num("time_limit", o.time_limit);
     if (o.estimator == adapt::Estimator::Exact && !(case_.problem && case_.problem->exact))
       yaml_.fail(g["estimator"], "adapt.estimator", "estimator: exact needs problem.exact");
-    const std::string why = o.validate();
+    const std::string why = o.validate(case_.solver.basis);
     if (!why.empty()) {
       std::string field = why.substr(0, why.find(' '));
       if (why.rfind("h_min", 0) == 0 && why.find("exceed") != std::string::npos) field = "h_min";

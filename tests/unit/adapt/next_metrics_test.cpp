@@ -38,6 +38,22 @@ TEST(DefectDensities, EquidistributeTheLocalErrorOfTheDefect) {
   EXPECT_NEAR(defect_densities(c, d, nb)[2] / base, std::pow(std::sqrt(65.0 / 2.0), 2.0 / 3.0), 1e-12);
 }
 
+// For a solve of degree p the local error is eta ~ K h^(p+1): density h^-2 eta^(2/(p+1)), so
+// a defect 32x larger asks a spacing 2x finer from a quartic solve (eta ~ h^5).
+TEST(DefectDensities, FollowTheOrderOfTheSolvesBasis) {
+  const core::PointCloud c = grid(5);
+  const double h = 0.25;
+  std::vector<double> d(c.size(), 1.0);
+  d[3] = 32.0;
+  const std::vector<std::vector<int>> nb(c.size());
+  const std::vector<double> rho = defect_densities(c, d, nb, 4);
+  const double base = std::pow(h * h, 2.0 / 5.0) / (h * h);
+  EXPECT_NEAR(rho[0], base, 1e-12 * base);
+  EXPECT_NEAR(rho[3] / rho[0], 4.0, 1e-12);
+  // The quadratic basis's exponent differs: 32^(2/3) = 10.1.
+  EXPECT_NEAR(defect_densities(c, d, nb, 2)[3] / defect_densities(c, d, nb, 2)[0], std::pow(32.0, 2.0 / 3.0), 1e-12);
+}
+
 // The worst directional error of a shape: max over the directions of its unit circle scaled
 // to r (what minimax_shape minimises).
 double worst_error(const CubicForm& f, const core::Metric2& shape, double r) {

@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <random>
+#include <utility>
 
 namespace mfp::solver {
 namespace {
@@ -15,31 +16,43 @@ using core::Metric2;
 using core::Vec2;
 
 struct Poly {
-  // u = sum c_k x^a y^b over the monomials up to degree 4 (the wls_fit order).
-  double c[15];
-  double operator()(const Vec2& p) const {
-    const double x = p.x(), y = p.y();
-    return c[0] + c[1] * x + c[2] * y + c[3] * x * x + c[4] * x * y + c[5] * y * y + c[6] * x * x * x + c[7] * x * x * y +
-           c[8] * x * y * y + c[9] * y * y * y + c[10] * x * x * x * x + c[11] * x * x * x * y + c[12] * x * x * y * y +
-           c[13] * x * y * y * y + c[14] * y * y * y * y;
+  // u = sum c_k x^a_k y^b_k over the monomials up to degree 6, in the wls_fit order (degree
+  // by degree, x^d, x^(d-1) y, ..., y^d).
+  double c[kMaxBasisSize];
+  static std::pair<int, int> exponents(int k) {
+    int d = 0;
+    while ((d + 1) * (d + 2) / 2 <= k) ++d;
+    const int i = k - d * (d + 1) / 2;
+    return {d - i, i};
   }
+  // d^(dx + dy) u / dx^dx dy^dy at p.
+  double derivative(int dx, int dy, const Vec2& p) const {
+    double sum = 0.0;
+    for (int k = 0; k < kMaxBasisSize; ++k) {
+      const auto [a, b] = exponents(k);
+      if (a < dx || b < dy) continue;
+      double f = c[k];
+      for (int q = 0; q < dx; ++q) f *= a - q;
+      for (int q = 0; q < dy; ++q) f *= b - q;
+      sum += f * std::pow(p.x(), a - dx) * std::pow(p.y(), b - dy);
+    }
+    return sum;
+  }
+  double operator()(const Vec2& p) const { return derivative(0, 0, p); }
   double d(int which, const Vec2& p) const {
-    const double x = p.x(), y = p.y();
     switch (which) {
       case kValue:
-        return (*this)(p);
+        return derivative(0, 0, p);
       case kDx:
-        return c[1] + 2 * c[3] * x + c[4] * y + 3 * c[6] * x * x + 2 * c[7] * x * y + c[8] * y * y + 4 * c[10] * x * x * x +
-               3 * c[11] * x * x * y + 2 * c[12] * x * y * y + c[13] * y * y * y;
+        return derivative(1, 0, p);
       case kDy:
-        return c[2] + c[4] * x + 2 * c[5] * y + c[7] * x * x + 2 * c[8] * x * y + 3 * c[9] * y * y + c[11] * x * x * x +
-               2 * c[12] * x * x * y + 3 * c[13] * x * y * y + 4 * c[14] * y * y * y;
+        return derivative(0, 1, p);
       case kDxx:
-        return 2 * c[3] + 6 * c[6] * x + 2 * c[7] * y + 12 * c[10] * x * x + 6 * c[11] * x * y + 2 * c[12] * y * y;
+        return derivative(2, 0, p);
       case kDxy:
-        return c[4] + 2 * c[7] * x + 2 * c[8] * y + 3 * c[11] * x * x + 4 * c[12] * x * y + 3 * c[13] * y * y;
+        return derivative(1, 1, p);
       case kDyy:
-        return 2 * c[5] + 2 * c[8] * x + 6 * c[9] * y + 2 * c[12] * x * x + 6 * c[13] * x * y + 12 * c[14] * y * y;
+        return derivative(0, 2, p);
     }
     return 0;
   }
@@ -85,6 +98,11 @@ TEST(ShapeFunctions, CubicBasisReproducesCubicsOnStretchedClouds) { check(3, 10,
 // The quartic basis of the estimate's operator (adapt.estimate_basis: quartic).
 TEST(ShapeFunctions, QuarticBasisReproducesQuartics) { check(4, 15, 0.05, 0.05, 30, 6); }
 TEST(ShapeFunctions, QuarticBasisReproducesQuarticsOnStretchedClouds) { check(4, 15, 0.05, 0.0025, 50, 7); }
+// The quintic basis (the estimate's operator for a quartic solve).
+TEST(ShapeFunctions, QuinticBasisReproducesQuintics) { check(5, 21, 0.05, 0.05, 45, 12); }
+TEST(ShapeFunctions, QuinticBasisReproducesQuinticsOnStretchedClouds) { check(5, 21, 0.05, 0.0025, 60, 13); }
+// The sextic basis (the estimate's operator for a quartic or quintic solve).
+TEST(ShapeFunctions, SexticBasisReproducesSextics) { check(6, 28, 0.05, 0.05, 60, 14); }
 
 // Node weights (the estimate's areas, SolverOptions::area_weights) keep the fit exact on its
 // basis; all ones give the plain fit.
@@ -103,7 +121,7 @@ TEST(ShapeFunctions, NodeWeightsKeepTheQuarticFitExactAndOnesChangeNothing) {
     EXPECT_EQ(unit.weights, plain.weights);
     EXPECT_GT((w.weights - plain.weights).norm(), 1e-6 * plain.weights.norm());
     Poly p{};
-    for (double& c : p.c) c = u(rng);
+    for (int k = 0; k < 15; ++k) p.c[k] = u(rng);  // a quartic
     for (int d = 0; d < kDerivatives; ++d) {
       double approx = 0.0;
       for (std::size_t j = 0; j < pts.size(); ++j) approx += w.weights(d, static_cast<int>(j)) * p(pts[j]);

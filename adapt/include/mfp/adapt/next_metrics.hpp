@@ -37,13 +37,14 @@ struct NextMetrics {
 };
 
 // The unnormalised density sqrt(det M) of every node that equidistributes eta_i = |d_i| h_i^2
-// (h_i^2 = 1 / sqrt(det) of the node's metric): h_i^-2 eta_i^(2/3), eta the root mean square
-// over the node and its neighbours whose defect is finite (the median where none is).
+// (h_i^2 = 1 / sqrt(det) of the node's metric): h_i^-2 eta_i^(2/(p+1)) for a solve of degree
+// p (2/3 for the quadratic basis), eta the root mean square over the node and its neighbours
+// whose defect is finite (the median where none is).
 std::vector<double> defect_densities(const core::PointCloud& cloud, const std::vector<double>& defect,
-                                     const std::vector<std::vector<int>>& neighbours);
+                                     const std::vector<std::vector<int>>& neighbours, int solve_degree = 2);
 // The same with the nodes' metrics given (each node's tangent-plane metric on a surface).
 std::vector<double> defect_densities(const std::vector<core::Metric2>& metrics, const std::vector<double>& defect,
-                                     const std::vector<std::vector<int>>& neighbours);
+                                     const std::vector<std::vector<int>>& neighbours, int solve_degree = 2);
 
 // The stretch of an anisotropic shape (a metric of unit determinant), between 1 and its own,
 // along its long axis, whose worst directional error max_phi E(d_phi) (E the third- and
@@ -58,10 +59,11 @@ core::Metric2 minimax_shape(const CubicForm& form, const core::Metric2& shape, d
 // defect: f - L3 uh at every node (NaN where the PDE is not collocated).
 // domain_area: the area the normalisation spreads the points over (0: the sum of the
 // nodes' areas, as on a surface); h_min, h_max: the
-// resolved bounds (AdaptOptions' zeros replaced by their defaults). on_phase, when given,
+// resolved bounds (AdaptOptions' zeros replaced by their defaults); solve_degree: the
+// degree of the solve's basis (the defect's order in h). on_phase, when given,
 // is called with "fit" as step 2 starts.
 NextMetrics next_metrics(const core::PointCloud& cloud, const std::vector<double>& values, const std::vector<double>& defect,
-                         const AdaptOptions& o, double domain_area, double h_min, double h_max,
+                         const AdaptOptions& o, double domain_area, double h_min, double h_max, int solve_degree = 2,
                          const std::function<void(const char*)>& on_phase = {});
 
 }  // namespace mfp::adapt

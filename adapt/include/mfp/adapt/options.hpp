@@ -36,12 +36,13 @@ struct AdaptOptions {
   // Derivatives that drive the metric's shape (and with size model its size): 2 (Hessian) or
   // 3 (third derivatives); 0: 3 with size defect, 2 with size model.
   int metric_order = 0;
-  // The operator of the defect-correction estimate: its basis (cubic or quartic) and stencil
-  // size (docs/adapt.md, "The error estimate").
-  // Unset: quartic on 50 nodes (session 19; before, cubic on 30 for anisotropic metrics,
-  // which overestimated 2-12x on smooth problems: docs/adapt.md).
+  // The operator of the defect-correction estimate: its basis (of a higher degree than the
+  // solve's) and stencil size (docs/adapt.md, "The error estimate").
+  // Unset: quartic on 50 nodes for a quadratic or cubic solve (session 19; before, cubic on
+  // 30 for anisotropic metrics, which overestimated 2-12x on smooth problems:
+  // docs/adapt.md), quintic on 50 for a quartic solve.
   std::optional<solver::Basis> estimate_basis;
-  int estimate_stencil = 0;  // in [basis size + 2, 60]; 0: 50 for quartic, 30 for cubic
+  int estimate_stencil = 0;  // in [basis size + 2, 60]; 0: 50 for quartic and quintic, 30 for cubic
   // Its fit weighs each stencil node by its area on rows without convection (weights: area,
   // the default) or not (plain); docs/adapt.md, "The estimate's weights".
   bool estimate_area_weights = true;
@@ -60,27 +61,36 @@ struct AdaptOptions {
 
   bool anisotropic_on(bool surface) const { return anisotropic.value_or(!surface); }
   int metric_order_resolved() const { return metric_order != 0 ? metric_order : size == Size::Defect ? 3 : 2; }
-  // The estimate's operator as resolved from the two above.
-  solver::Basis estimate_operator_basis() const { return estimate_basis ? *estimate_basis : solver::Basis::Quartic; }
-  int estimate_operator_stencil() const {
-    return estimate_stencil > 0 ? estimate_stencil : estimate_operator_basis() == solver::Basis::Quartic ? 50 : 30;
+  // The estimate's operator as resolved from the two above, for a solve with basis `solve`.
+  solver::Basis estimate_operator_basis(solver::Basis solve = solver::Basis::Quadratic) const {
+    if (estimate_basis) return *estimate_basis;
+    return solver::basis_degree(solve) >= 4 ? solver::Basis::Sextic : solver::Basis::Quartic;
+  }
+  int estimate_operator_stencil(solver::Basis solve = solver::Basis::Quadratic) const {
+    if (estimate_stencil > 0) return estimate_stencil;
+    const solver::Basis b = estimate_operator_basis(solve);
+    return b == solver::Basis::Cubic ? 30 : b == solver::Basis::Sextic ? 60 : 50;
   }
 
-  // "" when valid, else what is wrong (the field, its value, the constraint).
-  std::string validate() const;
+  // "" when valid with a solve of basis `solve`, else what is wrong (the field, its value,
+  // the constraint).
+  std::string validate(solver::Basis solve = solver::Basis::Quadratic) const;
 };
 
-inline std::string AdaptOptions::validate() const {
+inline std::string AdaptOptions::validate(solver::Basis solve) const {
   std::ostringstream out;
   if (levels < 1) out << "levels = " << levels << " must be >= 1";
   else if (!(target_error >= 0.0)) out << "target_error = " << target_error << " must be >= 0";
   else if (max_points < 1) out << "max_points must be >= 1";
   else if (!(lp > 0.0)) out << "lp = " << lp << " must be > 0";
   else if (metric_order != 0 && metric_order != 2 && metric_order != 3) out << "metric_order = " << metric_order << " must be 2 or 3";
-  else if (estimate_operator_basis() == solver::Basis::Quadratic)
-    out << "estimate_basis must be cubic or quartic (the solve's own basis is quadratic)";
-  else if (const int m = solver::basis_size(estimate_operator_basis()), st = estimate_operator_stencil(); st < m + 2 || st > 60)
-    out << "estimate_stencil = " << st << " must be in [" << m + 2 << ", 60] for the " << solver::basis_name(estimate_operator_basis())
+  else if (solver::basis_degree(solve) == 6)
+    out << "estimate_basis: no basis is of a higher degree than the solve's sextic one (the estimate's operator must be)";
+  else if (solver::basis_degree(estimate_operator_basis(solve)) <= solver::basis_degree(solve))
+    out << "estimate_basis = " << solver::basis_name(estimate_operator_basis(solve)) << " must be of a higher degree than the solve's "
+        << solver::basis_name(solve) << " basis";
+  else if (const int m = solver::basis_size(estimate_operator_basis(solve)), st = estimate_operator_stencil(solve); st < m + 2 || st > 60)
+    out << "estimate_stencil = " << st << " must be in [" << m + 2 << ", 60] for the " << solver::basis_name(estimate_operator_basis(solve))
         << " estimate";
   else if (!(h_min >= 0.0)) out << "h_min = " << h_min << " must be >= 0";
   else if (!(h_max >= 0.0)) out << "h_max = " << h_max << " must be >= 0";

@@ -10,11 +10,19 @@
 
 namespace mfp::solver {
 
-enum class Basis { Quadratic, Cubic, Quartic };
-// The basis's polynomial degree (2, 3, 4), its number of monomials (6, 10, 15) and its name.
-constexpr int basis_degree(Basis b) { return b == Basis::Quadratic ? 2 : b == Basis::Cubic ? 3 : 4; }
+enum class Basis { Quadratic, Cubic, Quartic, Quintic, Sextic };
+// The basis's polynomial degree (2 to 6), its number of monomials (6, 10, 15, 21, 28) and its name.
+constexpr int basis_degree(Basis b) { return static_cast<int>(b) + 2; }
 constexpr int basis_size(Basis b) { return (basis_degree(b) + 1) * (basis_degree(b) + 2) / 2; }
-constexpr const char* basis_name(Basis b) { return b == Basis::Quadratic ? "quadratic" : b == Basis::Cubic ? "cubic" : "quartic"; }
+constexpr const char* basis_name(Basis b) {
+  return b == Basis::Quadratic ? "quadratic"
+         : b == Basis::Cubic   ? "cubic"
+         : b == Basis::Quartic ? "quartic"
+         : b == Basis::Quintic ? "quintic"
+                               : "sextic";
+}
+// The most monomials of any basis (the sextic's).
+inline constexpr int kMaxBasisSize = 28;
 // Auto: Direct up to direct_limit unknowns, then Petsc (Iterative when built without PETSc);
 // Direct at any size for a closed surface's bordered system (its mean row).
 // Direct: UMFPACK (in one process; across processes PETSc's LU through MUMPS). Iterative:

@@ -15,6 +15,7 @@
 
 #include "mfp/core/metric.hpp"
 #include "mfp/core/types.hpp"
+#include "mfp/solver/options.hpp"
 
 #include <Eigen/Core>
 
@@ -39,10 +40,11 @@ struct ShapeWeights {
 ShapeWeights wls_weights(const std::vector<core::Vec2>& points, const core::Metric2& metric, int basis_size, double width = 0.15,
                          double enough = 0.0, const std::vector<double>& node_weights = {});
 
-// The fit behind wls_weights, for any basis up to quartic: coefficients(k, j) is the weight
+// The fit behind wls_weights, for any basis up to sextic: coefficients(k, j) is the weight
 // of node j in the k-th coefficient of the polynomial in xi = L (x - x0), L = M^(1/2), the
 // basis in the order 1, x, y, x^2, xy, y^2, x^3, x^2 y, x y^2, y^3, x^4, x^3 y, x^2 y^2,
-// x y^3, y^4 (basis_size 6, 10 or 15). The recovery of derivatives for adaptation uses it.
+// x y^3, y^4, x^5, x^4 y, ..., y^5, x^6, ..., y^6 (basis_size 6, 10, 15, 21 or 28). The recovery of
+// derivatives for adaptation uses it.
 struct WlsFit {
   Eigen::MatrixXd coefficients;  // basis_size x stencil size (empty when not full rank)
   Eigen::Matrix2d L;             // M^(1/2)
@@ -68,8 +70,8 @@ class FitWeight {
  private:
   double c_ = 0.0, tail_ = 0.0;
 };
-// The basis in xi at (x, y), in the order above.
-void monomials(double x, double y, double (&row)[15]);
+// The first m monomials of the basis in xi at (x, y), in the order above.
+void monomials(double x, double y, int m, double (&row)[kMaxBasisSize]);
 // The weights of u, u_x, ..., u_yy at the centre (in x) from a fit's coefficient weights
 // (rows 0..5: 1, x, y, x^2, xy, y^2 in xi = L (x - x0)).
 Eigen::Matrix<double, kDerivatives, Eigen::Dynamic> centre_derivatives(const Eigen::MatrixXd& coefficients, const Eigen::Matrix2d& L);
