@@ -704,7 +704,7 @@ class Assembly {
         const std::vector<double> areas = area_weights_of(i);
         // Of the weight widths whose -Laplace centre is positive, the one with the smallest
         // bound of the Taylor remainder, sum_j |w_j| |xi_j|^p (the first term the basis does
-        // not reproduce: p = 3 quadratic, 4 cubic, 5 quartic).
+        // not reproduce: p = the basis degree + 1).
         const Eigen::Matrix2d L = metric.sqrt().matrix();
         const int remainder_power = basis_degree(options.basis) + 1;
         // |xi_j|^p for each stencil node (the same for every width).
