@@ -53,6 +53,10 @@ void Progress::clear() {
 
 RunOutcome adapt_run(const io::Case& c, const solver::Problem& problem, adapt::AdaptOptions options, const fs::path& dir,
                      const AdaptFlags& flags, const std::string& label, bool level_lines) {
+  // Options that are valid for a solve but not for the loop (a solve's basis that leaves no
+  // higher one for the estimate), refused before anything is written.
+  if (const std::string why = options.validate(c.solver.basis); !why.empty())
+    throw InputError(c.ref(c.keys.count("adapt.estimate_basis") ? "adapt.estimate_basis" : "solver.basis"), "mfp adapt: " + why);
   RunOutcome out;
   core::Stopwatch clock;
   const bool exact = c.surface() ? static_cast<bool>(problem.surface.exact) : static_cast<bool>(problem.exact);

@@ -548,9 +548,6 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"stencil-too-small", solve_case(kGoodProblem, "solver: {stencil_size: 5}\n"), 15, "solver.stencil_size", "must be in"},
         BadCase{"unknown-basis", solve_case(kGoodProblem, "solver: {basis: septic}\n"), 15, "solver.basis",
                 "unknown basis 'septic'; one of quadratic, cubic, quartic, quintic, sextic"},
-        BadCase{"estimate-basis-not-above-the-solve",
-                solve_case(kGoodProblem, "solver: {basis: quartic, stencil_size: 30}\nadapt: {estimate_basis: quartic}\n"), 16,
-                "adapt.estimate_basis", "estimate_basis = quartic must be of a higher degree than the solve's quartic basis"},
         BadCase{"quartic-basis-on-a-small-stencil", solve_case(kGoodProblem, "solver: {basis: quartic}\n"), 15, "solver.stencil_size",
                 "must be in [17, 60] for this basis"},
         BadCase{"unknown-collocation", solve_case(kGoodProblem, "solver: {collocation: lsq}\n"), 15, "solver.collocation",
@@ -586,6 +583,13 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"levels-beyond-int", solve_case(kGoodProblem, "adapt: {levels: 1e12}\n"), 15, "adapt.levels", "at most 1e9"},
         BadCase{"metric-order-zero", solve_case(kGoodProblem, "adapt: {metric_order: 0}\n"), 15, "adapt.metric_order", "must be 2 or 3"},
         BadCase{"metric-order-four", solve_case(kGoodProblem, "adapt: {metric_order: 4}\n"), 15, "adapt.metric_order", "must be 2 or 3"},
+        BadCase{"estimate-basis-not-above-the-solve",
+                solve_case(kGoodProblem, "solver: {basis: quartic, stencil_size: 30}\nadapt: {estimate_basis: quartic}\n"), 16,
+                "adapt.estimate_basis", "estimate_basis = quartic must be of a higher degree than the solve's quartic basis"},
+        // A solve's basis that leaves none above it for the estimate: refused by mfp adapt
+        // before anything is written, though mfp solve runs it.
+        BadCase{"solve-basis-with-none-above", solve_case(kGoodProblem, "solver: {basis: sextic, stencil_size: 40}\n"), 15, "solver.basis",
+                "there is none: the adaptive loop needs a solve of degree 5 or less"},
         BadCase{"estimate-basis-quadratic", solve_case(kGoodProblem, "adapt: {estimate_basis: quadratic}\n"), 15, "adapt.estimate_basis",
                 "unknown estimate_basis 'quadratic'; one of cubic, quartic, quintic, sextic"},
         BadCase{"estimate-stencil-too-small-for-quartic",

@@ -84,11 +84,10 @@ inline std::string AdaptOptions::validate(solver::Basis solve) const {
   else if (max_points < 1) out << "max_points must be >= 1";
   else if (!(lp > 0.0)) out << "lp = " << lp << " must be > 0";
   else if (metric_order != 0 && metric_order != 2 && metric_order != 3) out << "metric_order = " << metric_order << " must be 2 or 3";
-  else if (solver::basis_degree(solve) == 6)
-    out << "estimate_basis: no basis is of a higher degree than the solve's sextic one (the estimate's operator must be)";
   else if (solver::basis_degree(estimate_operator_basis(solve)) <= solver::basis_degree(solve))
     out << "estimate_basis = " << solver::basis_name(estimate_operator_basis(solve)) << " must be of a higher degree than the solve's "
-        << solver::basis_name(solve) << " basis";
+        << solver::basis_name(solve) << " basis"
+        << (solve == solver::Basis::Sextic ? " (there is none: the adaptive loop needs a solve of degree 5 or less)" : "");
   else if (const int m = solver::basis_size(estimate_operator_basis(solve)), st = estimate_operator_stencil(solve); st < m + 2 || st > 60)
     out << "estimate_stencil = " << st << " must be in [" << m + 2 << ", 60] for the " << solver::basis_name(estimate_operator_basis(solve))
         << " estimate";
