@@ -245,5 +245,40 @@ INSTANTIATE_TEST_SUITE_P(Suite, DefaultLoop,
                            return s;
                          });
 
+// A quartic solve (solver.basis: quartic on 30 nodes) in the loop: the estimate's operator
+// defaults to sextic on 60 nodes and the defect's sizing to the quartic's order (docs/adapt.md,
+// "A quartic basis for the solve"). On smooth benchmarks the error falls at about fourth
+// order (rate near 2 in points), the last levels' estimate is within [0.5, 2], and the final
+// error is more than 10x below the default quadratic run's at the same points.
+class QuarticSolve : public testing::TestWithParam<const char*> {};
+
+TEST_P(QuarticSolve, FallsAtFourthOrderWithTheSexticEstimate) {
+  const auto dir = test::temp_dir(std::string("bench-quartic-") + GetParam());
+  std::string text = slurp(test::source_path(std::string("cases/benchmarks/") + GetParam() + ".yaml"));
+  text.replace(text.find("max_points: 60000"), 17, "max_points: 20000");
+  const auto quadratic = adapt_table(test::write_file(dir / "quadratic.yaml", text), dir / "quadratic", dir);
+  const auto a =
+      adapt_table(test::write_file(dir / "quartic.yaml", text + "solver:\n  basis: quartic\n  stencil_size: 30\n"), dir / "quartic", dir);
+  ASSERT_GE(a.size(), 5u);
+  ASSERT_GE(quadratic.size(), 3u);
+  const double r = rate(a, 4);
+  RecordProperty("rate", std::to_string(r));
+  EXPECT_GE(r, 1.5);
+  for (std::size_t k = a.size() - 2; k < a.size(); ++k) {
+    EXPECT_GE(a[k].effectivity, 0.5) << "level " << k;
+    EXPECT_LE(a[k].effectivity, 2.0) << "level " << k;
+  }
+  const double quadratic_at_n = error_at(quadratic, a.back().points);
+  RecordProperty("quadratic_at_n", std::to_string(quadratic_at_n));
+  EXPECT_LT(10.0 * a.back().err_max, quadratic_at_n) << a.back().points << " points";
+}
+
+INSTANTIATE_TEST_SUITE_P(Suite, QuarticSolve, testing::Values("analytic", "wave-front-mild"),
+                         [](const testing::TestParamInfo<const char*>& i) {
+                           std::string s = i.param;
+                           std::replace(s.begin(), s.end(), '-', '_');
+                           return s;
+                         });
+
 }  // namespace
 }  // namespace mfp
