@@ -40,9 +40,9 @@ struct AdaptOptions {
   // solve's) and stencil size (docs/adapt.md, "The error estimate").
   // Unset: quartic on 50 nodes for a quadratic or cubic solve (session 19; before, cubic on
   // 30 for anisotropic metrics, which overestimated 2-12x on smooth problems:
-  // docs/adapt.md), quintic on 50 for a quartic solve.
+  // docs/adapt.md), sextic on 60 for a quartic or quintic solve.
   std::optional<solver::Basis> estimate_basis;
-  int estimate_stencil = 0;  // in [basis size + 2, 60]; 0: 50 for quartic and quintic, 30 for cubic
+  int estimate_stencil = 0;  // in [basis size + 2, 60]; 0: 60 for sextic, 50 for quartic and quintic, 30 for cubic
   // Its fit weighs each stencil node by its area on rows without convection (weights: area,
   // the default) or not (plain); docs/adapt.md, "The estimate's weights".
   bool estimate_area_weights = true;
@@ -79,18 +79,18 @@ struct AdaptOptions {
 
 inline std::string AdaptOptions::validate(solver::Basis solve) const {
   std::ostringstream out;
+  const solver::Basis estimate = estimate_operator_basis(solve);
   if (levels < 1) out << "levels = " << levels << " must be >= 1";
   else if (!(target_error >= 0.0)) out << "target_error = " << target_error << " must be >= 0";
   else if (max_points < 1) out << "max_points must be >= 1";
   else if (!(lp > 0.0)) out << "lp = " << lp << " must be > 0";
   else if (metric_order != 0 && metric_order != 2 && metric_order != 3) out << "metric_order = " << metric_order << " must be 2 or 3";
-  else if (solver::basis_degree(estimate_operator_basis(solve)) <= solver::basis_degree(solve))
-    out << "estimate_basis = " << solver::basis_name(estimate_operator_basis(solve)) << " must be of a higher degree than the solve's "
+  else if (solver::basis_degree(estimate) <= solver::basis_degree(solve))
+    out << "estimate_basis = " << solver::basis_name(estimate) << " must be of a higher degree than the solve's "
         << solver::basis_name(solve) << " basis"
         << (solve == solver::Basis::Sextic ? " (there is none: the adaptive loop needs a solve of degree 5 or less)" : "");
-  else if (const int m = solver::basis_size(estimate_operator_basis(solve)), st = estimate_operator_stencil(solve); st < m + 2 || st > 60)
-    out << "estimate_stencil = " << st << " must be in [" << m + 2 << ", 60] for the " << solver::basis_name(estimate_operator_basis(solve))
-        << " estimate";
+  else if (const int m = solver::basis_size(estimate), st = estimate_operator_stencil(solve); st < m + 2 || st > 60)
+    out << "estimate_stencil = " << st << " must be in [" << m + 2 << ", 60] for the " << solver::basis_name(estimate) << " estimate";
   else if (!(h_min >= 0.0)) out << "h_min = " << h_min << " must be >= 0";
   else if (!(h_max >= 0.0)) out << "h_max = " << h_max << " must be >= 0";
   else if (h_min > 0.0 && h_max > 0.0 && h_min > h_max) out << "h_min = " << h_min << " must not exceed h_max = " << h_max;

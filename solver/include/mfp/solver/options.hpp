@@ -15,11 +15,8 @@ enum class Basis { Quadratic, Cubic, Quartic, Quintic, Sextic };
 constexpr int basis_degree(Basis b) { return static_cast<int>(b) + 2; }
 constexpr int basis_size(Basis b) { return (basis_degree(b) + 1) * (basis_degree(b) + 2) / 2; }
 constexpr const char* basis_name(Basis b) {
-  return b == Basis::Quadratic ? "quadratic"
-         : b == Basis::Cubic   ? "cubic"
-         : b == Basis::Quartic ? "quartic"
-         : b == Basis::Quintic ? "quintic"
-                               : "sextic";
+  constexpr const char* kNames[] = {"quadratic", "cubic", "quartic", "quintic", "sextic"};
+  return kNames[static_cast<int>(b)];
 }
 // The most monomials of any basis (the sextic's).
 inline constexpr int kMaxBasisSize = 28;
