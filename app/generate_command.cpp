@@ -68,7 +68,7 @@ int run_solve(const std::string& path, const std::string& out_dir) {
     std::printf("%s\n", result.summary.brief_report().c_str());
     activity() = "solving (" + std::to_string(result.cloud.size()) + " nodes)";
     const solver::Problem problem = io::make_problem(c);
-    spdlog::info("solver: stencil_size {}, basis {}", c.solver.stencil_size, solver::basis_name(c.solver.basis));
+    spdlog::info("solver: stencil_size {}, basis {}", c.solver.stencil(), solver::basis_name(c.solver.basis));
     const solver::Solution sol = solver::solve(result.cloud, problem, c.solver);
     std::printf("%s\n", sol.summary.brief_report().c_str());
     if (!sol.summary.converged) {

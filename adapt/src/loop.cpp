@@ -196,7 +196,7 @@ AdaptResult run_adaptive(const AdaptInputs& in, const std::function<void(const L
   // The defect's operator is applied, never inverted: wide weights on large stencils make it
   // the most accurate (docs/adapt.md, "The error estimate").
   higher.basis = o.estimate_operator_basis(in.solver.basis);
-  higher.stencil_size = std::max(higher.stencil_size, o.estimate_operator_stencil(in.solver.basis));
+  higher.stencil_size = std::max(in.solver.stencil(), o.estimate_operator_stencil(in.solver.basis));
   higher.weight_width = 0.3;
   higher.area_weights = o.estimate_area_weights;
   const bool exact_known = on_surface ? static_cast<bool>(in.problem.surface.exact) : static_cast<bool>(in.problem.exact);

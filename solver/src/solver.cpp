@@ -398,7 +398,7 @@ class Assembly {
     Stopwatch clock;
     stencils.assign(n_nodes, {});
 #pragma omp parallel for schedule(dynamic, 256)
-    for (int i = first; i < last; ++i) stencils[i] = stencil_of(i, options.stencil_size, builder->metric(i));
+    for (int i = first; i < last; ++i) stencils[i] = stencil_of(i, options.stencil(), builder->metric(i));
     s.times.add("stencils", clock.seconds());
   }
 
@@ -656,7 +656,7 @@ class Assembly {
     if (at_flux_corner(i)) {
       // The value of the enriched fit over the corner's neighbours; the stencil enlarged
       // while that fit is rank deficient.
-      int size = options.stencil_size;
+      int size = options.stencil();
       for (int attempt = 0; attempt < 4; ++attempt, size = (3 * size + 1) / 2) {
         stencils[i] = stencil_of(i, size, builder->metric(i));
         std::vector<Vec2> pts;
@@ -692,7 +692,7 @@ class Assembly {
       const std::optional<core::Metric2> framed = frame_metric(i, frame);
       if (!framed) break;
       const core::Metric2 metric = *framed;
-      int size = options.stencil_size;
+      int size = options.stencil();
       for (int attempt = 0; attempt < 4 && !done; ++attempt) {
         if (attempt > 0 || frame > 0) {
           if (attempt > 0) size = (3 * size + 1) / 2;
@@ -899,7 +899,7 @@ bool build_least_squares(const core::PointCloud& cloud, const Problem& problem, 
     return false;
   }
   SolverOptions second = options;
-  second.stencil_size = second_stencil_size(options.stencil_size);
+  second.stencil_size = second_stencil_size(options.stencil());
   System sys2;
   SolveSummary s2;
   if (!assemble(cloud, problem, second, s2, sys2, true)) {

@@ -183,3 +183,20 @@ TEST(CaseReader, ReadsAdaptLpIncludingInfinity) {
 }
 
 }  // namespace mfp::io
+
+namespace mfp::io {
+namespace {
+
+// A basis given alone gets the stencil of twice its size; a size given stays.
+TEST(CaseReader, TheStencilSizeFollowsTheBasisUnlessGiven) {
+  const std::string base = std::string(kSquare) + "metric:\n  h: 0.1\nproblem:\n  pde: poisson\n  source: \"1\"\n" +
+                           "  boundary:\n    - {curves: [outer, n1, back], type: dirichlet, value: \"0\"}\n";
+  const std::pair<const char*, int> expected[] = {{"quadratic", 12}, {"cubic", 20}, {"quartic", 30}, {"quintic", 42}, {"sextic", 56}};
+  for (const auto& [basis, size] : expected)
+    EXPECT_EQ(read_case(write_case("basis", base + "solver: {basis: " + basis + "}\n")).solver.stencil(), size) << basis;
+  EXPECT_EQ(read_case(write_case("none", base)).solver.stencil(), 12);
+  EXPECT_EQ(read_case(write_case("given", base + "solver: {basis: quartic, stencil_size: 40}\n")).solver.stencil(), 40);
+}
+
+}  // namespace
+}  // namespace mfp::io

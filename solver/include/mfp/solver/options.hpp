@@ -51,8 +51,10 @@ inline constexpr bool kPetscBuilt = false;
 #endif
 
 struct SolverOptions {
-  // Nodes per stencil (the node itself included); at least basis size + 2.
-  int stencil_size = 12;  // in [8, 60]
+  // Nodes per stencil (the node itself included); at least basis size + 2. 0: the basis's
+  // default, twice its size (12 quadratic, 20 cubic, 30 quartic, 42 quintic, 56 sextic);
+  // stencil() is the size used.
+  int stencil_size = 0;  // 0 or in [basis size + 2, 60]
   Basis basis = Basis::Quadratic;
   LinearSolverKind linear_solver = LinearSolverKind::Auto;
   // Auto picks the direct solver up to this many unknowns, PETSc (or the iterative one) above.
@@ -95,13 +97,15 @@ struct SolverOptions {
   int ilut_fill = 10;
 
   int basis_size() const { return solver::basis_size(basis); }
+  static int default_stencil_size(Basis b) { return 2 * solver::basis_size(b); }
+  int stencil() const { return stencil_size > 0 ? stencil_size : default_stencil_size(basis); }
   // "" when valid, else what is wrong (the field, its value, the constraint).
   std::string validate() const;
 };
 
 inline std::string SolverOptions::validate() const {
   std::ostringstream out;
-  if (stencil_size < basis_size() + 2 || stencil_size > 60)
+  if (stencil_size != 0 && (stencil_size < basis_size() + 2 || stencil_size > 60))
     out << "stencil_size = " << stencil_size << " must be in [" << basis_size() + 2 << ", 60] for this basis";
   else if (!(crosswind >= 0.0 && crosswind <= 1.0)) out << "crosswind = " << crosswind << " must be in [0, 1]";
   else if (!(max_condition > 1.0)) out << "max_condition = " << max_condition << " must be > 1";
