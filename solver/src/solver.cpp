@@ -553,9 +553,14 @@ class Assembly {
           const double tau = h * upwind_function(pe) / (2.0 * speed);
           peclet[i] = pe;
           stabilized[i] = pe > 0.01;
+          // The crosswind part's tau from the spacing across the flow, at most the streamline
+          // one's: on a cloud stretched along the flow (a layer parallel to it) the spacing along
+          // the flow is the long one, and its tau would diffuse across the resolved layer.
+          const double h_cross = speed / builder->metric(i).length(Vec2(-a.y(), a.x()));
+          const double tau_cross = std::min(tau, h_cross * upwind_function(speed * h_cross / (2.0 * d.k[i])) / (2.0 * speed));
           for (int j = 0; j < n; ++j)
             coef[j] -= tau * (a.x() * a.x() * W(kDxx, j) + 2.0 * a.x() * a.y() * W(kDxy, j) + a.y() * a.y() * W(kDyy, j)) +
-                       crosswind * tau * (a.y() * a.y() * W(kDxx, j) - 2.0 * a.x() * a.y() * W(kDxy, j) + a.x() * a.x() * W(kDyy, j));
+                       crosswind * tau_cross * (a.y() * a.y() * W(kDxx, j) - 2.0 * a.x() * a.y() * W(kDxy, j) + a.x() * a.x() * W(kDyy, j));
           b -= tau * (a.x() * apply(kDx, f_all) + a.y() * apply(kDy, f_all));
           if (!std::isfinite(b)) needs_missing_source[i] = 1;
         }

@@ -245,6 +245,47 @@ INSTANTIATE_TEST_SUITE_P(Suite, DefaultLoop,
                            return s;
                          });
 
+// A problem outside the suite: -0.01 Laplace u + (1, 0.5).grad u = f on the unit square with
+// a hole, u = atan(50 (y - 0.3 - 0.4 x)), an interior layer nearly along the flow. The
+// adapted clouds are stretched along the layer, so along the flow; the FIC crosswind term
+// takes its tau from the spacing across the flow (at most the streamline one's). With the
+// streamline spacing it diffused across the layer, and the adaptive run stayed above the
+// uniform one (1.8e-2 at 25332 points against 1.4e-2 at 25216); now it ends 5x below it
+// (docs/adapt.md, "The crosswind term on clouds stretched along the flow").
+TEST(Benchmarks, AnInclinedLayerAlongTheFlowEndsWellBelowTheUniformRun) {
+  const auto dir = test::temp_dir("bench-inclined-layer");
+  const std::string c = test::write_file(dir / "inclined.yaml", R"yaml(name: inclined
+geometry:
+  curves:
+    - {id: outer, type: polyline, points: [[0, 0], [1, 0], [1, 1], [0, 1]], closed: true}
+    - {id: hole, type: circle, center: [0.6, 0.75], radius: 0.1}
+  loops:
+    - [outer]
+    - [hole]
+metric:
+  h: 0.05
+problem:
+  pde: convection_diffusion
+  diffusion: 0.01
+  velocity: [1, 0.5]
+  source: "5*(-232*x + 580*y + 25*(4*x - 10*y + 3)^2 - 173)/(25*(4*x - 10*y + 3)^2 + 1)^2"
+  exact: "-atan(20*x - 50*y + 15)"
+  boundary:
+    - {curves: [outer, hole], type: dirichlet, value: exact}
+adapt:
+  levels: 8
+  max_points: 30000
+)yaml");
+  const auto a = adapt_table(c, dir / "run", dir, " --baseline");
+  const auto u = table(dir / "run" / "uniform");
+  ASSERT_GE(a.size(), 5u);
+  ASSERT_GE(u.size(), 3u);
+  const double uniform = error_at(u, a.back().points);
+  RecordProperty("adaptive", std::to_string(a.back().err_max));
+  RecordProperty("uniform_at_n", std::to_string(uniform));
+  EXPECT_LT(2.0 * a.back().err_max, uniform) << a.back().points << " points";
+}
+
 // A quartic solve (solver.basis: quartic on 30 nodes) in the loop: the estimate's operator
 // defaults to sextic on 60 nodes and the defect's sizing to the quartic's order (docs/adapt.md,
 // "A quartic basis for the solve"). On smooth benchmarks the error falls at about fourth
