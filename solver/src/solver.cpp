@@ -602,7 +602,8 @@ class Assembly {
     missing = detail::min_across(missing);
     if (missing < n_nodes)
       throw InputError(problem.source_where,
-                       "the source is not finite at a Dirichlet node next to" + at(cloud, static_cast<std::size_t>(missing)) +
+                       "the source is not finite at a Dirichlet node in the stencil of the PDE row" +
+                           at(cloud, static_cast<std::size_t>(missing)) +
                            ", whose streamline stabilisation needs its gradient; give a source that is finite on the boundary");
     // Rows of nodes outside this process's block stay empty.
     for (int r = 0; r < n_unknowns; ++r)

@@ -544,7 +544,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"source-singular-on-the-boundary-under-stabilisation",
                 solve_case("problem:\n  pde: convection_diffusion\n  velocity: [1, 0]\n  source: \"1/x\"\n  boundary:\n"
                            "    - {curves: [outer, hole], type: dirichlet, value: \"0\"}\n"),
-                12, "problem.source", "not finite at a Dirichlet node next to"},
+                12, "problem.source", "not finite at a Dirichlet node in the stencil of the PDE row at node"},
         BadCase{"stencil-too-small", solve_case(kGoodProblem, "solver: {stencil_size: 5}\n"), 15, "solver.stencil_size", "must be in"},
         BadCase{"unknown-basis", solve_case(kGoodProblem, "solver: {basis: septic}\n"), 15, "solver.basis",
                 "unknown basis 'septic'; one of quadratic, cubic, quartic, quintic, sextic"},
