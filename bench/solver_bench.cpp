@@ -35,6 +35,7 @@ void run_poisson(benchmark::State& state, const sol::SolverOptions& options) {
   sol::CurveCondition dirichlet;
   dirichlet.value = [pi](const Vec2& x, const Vec2&) { return std::sin(pi * x.x()) * std::sin(pi * x.y()); };
   problem.conditions = {dirichlet};
+  problem.thread_safe = true;  // pure functions
   double max_error = 0.0, t_generate = 0.0;
   sol::Solution s;
   std::size_t nodes = 0;

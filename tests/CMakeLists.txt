@@ -13,14 +13,15 @@ function(mfp_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()
 
-mfp_test(core_test LINKS mfp_core SOURCES
+mfp_test(core_test LINKS mfp_core OpenMP::OpenMP_CXX SOURCES
   unit/core/metric_test.cpp
   unit/core/predicates_test.cpp
   unit/core/point_index_test.cpp
   unit/core/segment_index_test.cpp
   unit/core/background_mesh_test.cpp
   unit/core/medit_test.cpp
-  unit/core/allocator_test.cpp)
+  unit/core/allocator_test.cpp
+  unit/core/parallel_test.cpp)
 
 mfp_test(generator_test LINKS mfp_generator OpenMP::OpenMP_CXX SOURCES
   unit/generator/nurbs_curve_test.cpp

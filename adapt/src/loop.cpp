@@ -2,6 +2,7 @@
 
 #include "mfp/adapt/next_metrics.hpp"
 #include "mfp/core/error.hpp"
+#include "mfp/core/parallel.hpp"
 #include "mfp/core/timer.hpp"
 #include "mfp/solver/processes.hpp"
 
@@ -142,7 +143,9 @@ void measure_errors(LevelResult& r, const AdaptInputs& in) {
   if (on_surface ? !in.problem.surface.exact : !in.problem.exact) return;
   const std::size_t n = r.cloud.size();
   r.exact.resize(n);
-  for (std::size_t i = 0; i < n; ++i) r.exact[i] = on_surface ? in.problem.surface.exact(r.cloud.xyz[i]) : in.problem.exact(r.cloud.uv[i]);
+  core::parallel_for(0, n, in.problem.thread_safe, [&](std::size_t i) {
+    r.exact[i] = on_surface ? in.problem.surface.exact(r.cloud.xyz[i]) : in.problem.exact(r.cloud.uv[i]);
+  });
   const solver::ErrorNorms e = solver::error_norms(r.uh, r.exact);
   r.err_max = e.max_abs;
   r.err_rms = e.rms_abs;

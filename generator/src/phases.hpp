@@ -1,13 +1,13 @@
 // The generator's phases, one file each (see generator.hpp for the map to the paper).
 #pragma once
 
+#include "mfp/core/parallel.hpp"
 #include "mfp/generator/generator.hpp"
 #include "work_cloud.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
-#include <exception>
 #include <vector>
 
 namespace mfp::generator::detail {
@@ -24,34 +24,11 @@ inline constexpr std::size_t kLookChunk = 8192;
 template <class Look, class Act>
 void look_then_act(std::size_t n, bool parallel, Look&& look, Act&& act) {
   constexpr std::size_t kChunk = kLookChunk;
-#if !defined(_OPENMP)
-  (void)parallel;
-#endif
   for (std::size_t begin = 0; begin < n; begin += kChunk) {
     const std::size_t end = std::min(n, begin + kChunk);
-    const long b = static_cast<long>(begin), e = static_cast<long>(end);
-    // An exception may not leave a parallel region: the first item's (in order) is kept and
-    // thrown after it, the one the sequential order would have thrown (a look's exceptions
-    // come from the metric field at points that depend on its own node only).
-    std::exception_ptr error;
-    long error_at = e;
-#if defined(_OPENMP)
-#pragma omp parallel for schedule(dynamic, 64) if (parallel)
-#endif
-    for (long k = b; k < e; ++k) {
-      try {
-        look(static_cast<std::size_t>(k), static_cast<std::size_t>(k - b));
-      } catch (...) {
-#if defined(_OPENMP)
-#pragma omp critical(mfp_look_then_act_error)
-#endif
-        if (k < error_at) {
-          error_at = k;
-          error = std::current_exception();
-        }
-      }
-    }
-    if (error) std::rethrow_exception(error);
+    // A look's exceptions come from the metric field at points that depend on its own node
+    // only, so the first item's (in order) is the one the sequential order would throw.
+    core::parallel_for(begin, end, parallel, [&](std::size_t k) { look(k, k - begin); });
     for (std::size_t k = begin; k < end; ++k) act(k, k - begin);
   }
 }

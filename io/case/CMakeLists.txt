@@ -12,5 +12,5 @@ add_library(mfp_case
   src/yaml_util.cpp)
 target_include_directories(mfp_case PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(mfp_case PUBLIC mfp_adapt_types mfp_solver_types mfp_generator mfp_core
-                               PRIVATE yaml-cpp muparser::muparser)
+                               PRIVATE yaml-cpp muparser::muparser OpenMP::OpenMP_CXX)
 mfp_set_warnings(mfp_case)

@@ -1,6 +1,7 @@
 #include "mfp/solver/solver.hpp"
 
 #include "mfp/core/error.hpp"
+#include "mfp/core/parallel.hpp"
 #include "mfp/solver/processes.hpp"
 #include "mfp/solver/shape_functions.hpp"
 #include "mfp/solver/stencil.hpp"
@@ -217,8 +218,9 @@ NodeData sample_problem(const core::PointCloud& cloud, const Problem& problem, c
   std::vector<const CurveCondition*> condition(cloud.curve_names.size(), nullptr);
   for (std::size_t c = 0; c < condition.size() && c < problem.conditions.size(); ++c)
     if (problem.conditions[c]) condition[c] = &*problem.conditions[c];
-  bool any_fixing = false;
-  for (std::size_t i = 0; i < n; ++i) {
+  // Node by node (in parallel when the problem's functions allow it; a refusal is the first
+  // node's, as in order).
+  core::parallel_for(0, n, problem.thread_safe, [&](std::size_t i) {
     const Vec2& p = cloud.uv[i];
     d.k[i] = problem.diffusion ? problem.diffusion(p) : 1.0;
     if (!(d.k[i] > 0.0)) {
@@ -232,7 +234,6 @@ NodeData sample_problem(const core::PointCloud& cloud, const Problem& problem, c
       d.bc[i] = node_bc(chosen->type);
       d.g[i] = chosen->value(p, cloud.normal[i]);
       if (chosen->type == BcType::Robin) d.alpha[i] = chosen->alpha(p);
-      if (chosen->type != BcType::Neumann) any_fixing = true;
     }
     if (d.bc[i] == NodeBc::Dirichlet) {
       try {
@@ -241,19 +242,21 @@ NodeData sample_problem(const core::PointCloud& cloud, const Problem& problem, c
         d.f[i] = std::numeric_limits<double>::quiet_NaN();
       }
       if (!std::isfinite(d.f[i])) d.f[i] = std::numeric_limits<double>::quiet_NaN();
-      continue;
+      return;
     }
     d.ax[i] = sample(problem.velocity_x, p);
     d.ay[i] = sample(problem.velocity_y, p);
     d.c[i] = sample(problem.reaction, p);
     d.f[i] = sample(problem.source, p);
-    if (d.c[i] != 0.0) any_fixing = true;
-  }
+  });
+  // A Dirichlet or Robin node, or a reaction, fixes the solution.
+  bool any_fixing = false;
+  for (std::size_t i = 0; i < n && !any_fixing; ++i) any_fixing = d.bc[i] == NodeBc::Dirichlet || d.bc[i] == NodeBc::Robin || d.c[i] != 0.0;
   if (!any_fixing)
     throw InputError(problem.where.child("boundary"),
                      "only Neumann conditions and no reaction: the solution is defined up to a constant; "
                      "give a Dirichlet or Robin condition on some curve");
-  detail::NodeSources sources = detail::node_sources(cloud, stencils, problem.source, d.f, rule);
+  detail::NodeSources sources = detail::node_sources(cloud, stencils, problem.source, d.f, rule, problem.thread_safe);
   d.load = std::move(sources.load);
   d.f = std::move(sources.defect);
   d.unresolved_sources = sources.unresolved;
@@ -1002,7 +1005,8 @@ std::vector<double> row_truncation(const core::PointCloud& cloud, const Problem&
     for (Eigen::SparseMatrix<double>::InnerIterator it(sys.A, col); it; ++it)
       if (it.row() < n && it.value() != 0.0) reads_ghost[static_cast<std::size_t>(it.row())] = 1;
   try {
-    for (Eigen::Index i = 0; i < n; ++i) u(i) = problem.exact(cloud.uv[static_cast<std::size_t>(i)]);
+    core::parallel_for(0, static_cast<std::size_t>(n), problem.thread_safe,
+                       [&](std::size_t i) { u(static_cast<Eigen::Index>(i)) = problem.exact(cloud.uv[i]); });
   } catch (const std::exception&) {
     return {};  // not evaluable at every node (every process evaluates all of them alike)
   }

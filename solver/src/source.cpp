@@ -1,6 +1,7 @@
 #include "source.hpp"
 
 #include "mfp/core/error.hpp"
+#include "mfp/core/parallel.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -141,7 +142,7 @@ double adaptive_mean(const Disc& d, double scale) {
 }  // namespace
 
 NodeSources node_sources(const core::PointCloud& cloud, const StencilBuilder& stencils, const ScalarFunction& f,
-                         const std::vector<double>& point, SourceRule rule) {
+                         const std::vector<double>& point, SourceRule rule, bool parallel) {
   NodeSources out;
   out.load = point;
   out.defect = point;
@@ -164,11 +165,12 @@ NodeSources node_sources(const core::PointCloud& cloud, const StencilBuilder& st
   // the scale, or the rings disagree with each other (or alternate) by as much, f(x_i) is
   // no value of the data at the node's scale.
   constexpr double kResolved = 0.25;
-  for (std::size_t i = 0; i < cloud.size(); ++i) {
-    if (cloud.kind[i] != core::NodeKind::Interior) continue;
+  std::vector<char> unresolved(cloud.size(), 0);
+  core::parallel_for(0, cloud.size(), parallel, [&](std::size_t i) {
+    if (cloud.kind[i] != core::NodeKind::Interior) return;
     const core::Metric2& m = cloud.metric[i];
     const double rho = std::min(kDiscRadius, 0.95 * stencils.boundary_distance(cloud.uv[i], m, kDiscRadius / 0.95));
-    if (!(rho > 0.05)) continue;  // on the boundary, in effect: the point value
+    if (!(rho > 0.05)) return;  // on the boundary, in effect: the point value
     const Disc disc{f, cloud.uv[i], m.principal(), rho};
     const double f0 = point[i];
     const Rings rings = two_rings(disc);
@@ -182,13 +184,14 @@ NodeSources node_sources(const core::PointCloud& cloud, const StencilBuilder& st
                           std::abs(rings.inner_alternating) + std::abs(rings.outer_alternating) <= kResolved * size;
     if (resolved) {
       if (rule == SourceRule::Mean) out.load[i] = mean;
-      continue;
+      return;
     }
-    ++out.unresolved;
+    unresolved[i] = 1;
     const double integrated = adaptive_mean(disc, scale);
-    if (std::isnan(integrated)) continue;  // no finite sample: the point value (finite: it was checked)
+    if (std::isnan(integrated)) return;  // no finite sample: the point value (finite: it was checked)
     out.load[i] = out.defect[i] = integrated;
-  }
+  });
+  out.unresolved = static_cast<std::size_t>(std::count(unresolved.begin(), unresolved.end(), 1));
   return out;
 }
 

@@ -27,8 +27,9 @@ struct NodeSources {
 // point: f at every node (NaN where not finite at a Dirichlet node). Only interior nodes take
 // means (boundary rows and Dirichlet nodes keep their point values); the discs stay inside
 // the domain (their radius is at most 0.95 x the metric distance to the boundary).
-// Evaluates f sequentially (expressions are not thread-safe).
+// Evaluates f node by node, in parallel when `parallel` (f may then be called from several
+// threads at once: Problem::thread_safe); the same values either way.
 NodeSources node_sources(const core::PointCloud& cloud, const StencilBuilder& stencils, const ScalarFunction& f,
-                         const std::vector<double>& point, SourceRule rule);
+                         const std::vector<double>& point, SourceRule rule, bool parallel = false);
 
 }  // namespace mfp::solver::detail

@@ -68,6 +68,68 @@ std::vector<SolveRun> refine(const std::string& case_file, const std::string& fr
   return runs;
 }
 
+// Problem::thread_safe: the problem is sampled in parallel (the coefficients, the conditions,
+// the source's means where it is not resolved, the exact solution for the truncation) with
+// the same values, bit for bit, and the same refusal, the first node's in order.
+TEST(SolverSampling, InParallelGivesTheSequentialSolutionAndRefusal) {
+  const auto dir = test::temp_dir("solver-parallel-sampling");
+  const std::string text = R"yaml(geometry:
+  curves:
+    - {id: outer, type: polyline, points: [[0, 0], [1, 0], [1, 1], [0, 1]], closed: true}
+    - {id: hole, type: circle, center: [0.5, 0.5], radius: 0.15}
+  loops:
+    - [outer]
+    - [hole]
+metric:
+  h: 0.03
+problem:
+  pde: convection_diffusion
+  diffusion: "1 + 0.5*x"
+  velocity: [5, "2*y"]
+  source: "1/(0.00001 + (x - 0.3)^2 + (y - 0.2)^2)"
+  exact: "x*y + x"
+  boundary:
+    - {curves: [outer], type: dirichlet, value: exact}
+    - {curves: [hole], type: robin, alpha: "2", value: "1"}
+)yaml";
+  const io::Case c = io::read_case(test::write_file(dir / "case.yaml", text));
+  const generator::GeneratedCloud g = generator::generate(c.flat().domain, *c.flat().metric.field, c.generator);
+  solver::Problem problem = io::make_problem(c);
+  ASSERT_TRUE(problem.thread_safe);
+  const solver::Solution parallel = solver::solve(g.cloud, problem, c.solver);
+  problem.thread_safe = false;
+  const solver::Solution sequential = solver::solve(g.cloud, problem, c.solver);
+  ASSERT_TRUE(parallel.summary.converged && sequential.summary.converged);
+  EXPECT_GT(sequential.summary.source_means, 0u);  // the peak of f is integrated somewhere
+  EXPECT_EQ(parallel.summary.source_means, sequential.summary.source_means);
+  ASSERT_EQ(parallel.u.size(), sequential.u.size());
+  for (std::size_t i = 0; i < parallel.u.size(); ++i) ASSERT_EQ(parallel.u[i], sequential.u[i]) << i;
+  ASSERT_EQ(parallel.truncation.size(), sequential.truncation.size());
+  for (std::size_t i = 0; i < parallel.truncation.size(); ++i) {
+    if (!std::isnan(sequential.truncation[i])) {
+      ASSERT_EQ(parallel.truncation[i], sequential.truncation[i]) << i;
+    }
+  }
+
+  // k <= 0 on x > 0.5 (many nodes): both refuse naming the same, first, node.
+  std::string bad = text;
+  bad.replace(bad.find("\"1 + 0.5*x\""), 11, "\"0.5 - x\"");
+  const io::Case cb = io::read_case(test::write_file(dir / "bad.yaml", bad));
+  solver::Problem pb = io::make_problem(cb);
+  auto message = [&](bool thread_safe) {
+    pb.thread_safe = thread_safe;
+    try {
+      (void)solver::solve(g.cloud, pb, cb.solver);
+    } catch (const core::InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  const std::string first = message(false);
+  EXPECT_NE(first.find("diffusion k = "), std::string::npos) << first;
+  EXPECT_EQ(message(true), first);
+}
+
 // Solution::truncation, the rows' residual at the exact solution: zero (to rounding) where
 // the solution is a quadratic, which every row reproduces; nan where no PDE is collocated
 // (the Dirichlet nodes); and falling with the spacing for a smooth solution.

@@ -1,6 +1,8 @@
 // make_problem(): the case's `problem:` section as the solver's Problem.
 #include "mfp/io/case.hpp"
 
+#include "mfp/core/parallel.hpp"
+
 #include <array>
 #include <cmath>
 
@@ -101,6 +103,7 @@ solver::Problem make_problem(const Case& c) {
   p.where = spec.where;
   p.diffusion_where = spec.diffusion_where;
   p.source_where = spec.source ? spec.source->where() : spec.where;
+  p.thread_safe = true;  // expressions keep a parser per thread
   if (c.surface()) {
     make_surface_problem(spec, c.size(), p);
     return p;
@@ -139,8 +142,9 @@ std::vector<double> exact_at(const Case& c, const core::PointCloud& cloud) {
   MFP_CHECK(c.problem && c.problem->exact, "exact_at needs problem.exact");
   std::vector<double> out(cloud.size());
   const Expression& u = *c.problem->exact;
-  for (std::size_t i = 0; i < cloud.size(); ++i)
+  core::parallel_for(0, cloud.size(), true, [&](std::size_t i) {
     out[i] = c.surface() ? u(cloud.xyz[i].x(), cloud.xyz[i].y(), cloud.xyz[i].z()) : u(cloud.uv[i].x(), cloud.uv[i].y());
+  });
   return out;
 }
 

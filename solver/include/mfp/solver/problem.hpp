@@ -2,7 +2,8 @@
 //   -div(k grad u) + a . grad u + c u = f   in the domain,
 // with, per boundary curve, u = g (Dirichlet), k du/dn = g (Neumann, n the outward normal)
 // or k du/dn + alpha u = g (Robin). Coefficients are functions of the position; the solver
-// samples them at the nodes, one node after another, before any parallel work.
+// samples them at the nodes, one node after another, before any parallel work, unless the
+// problem says its functions may be called from several threads at once (thread_safe).
 // On a surface cloud (PointCloud::patch not empty) the operator is the surface one,
 // -div_S(k grad_S u) + a . grad_S u + c u = f, its data are functions of the position in
 // space (Problem::surface), the velocity is projected onto the tangent planes, boundary
@@ -63,6 +64,10 @@ struct Problem {
   // curve named condition_names[k] (the clouds of a model's levels number curves as they meet them).
   std::vector<std::optional<CurveCondition>> conditions;
   std::vector<std::string> condition_names;
+  // Every function above may be called from several threads at once (io::make_problem's
+  // expressions may: a parser per thread); the solver then samples them in parallel, with the
+  // same values and the same refusals.
+  bool thread_safe = false;
   core::SourceRef where;            // the problem section
   core::SourceRef diffusion_where;  // for "k <= 0 at a node"
   core::SourceRef source_where;     // for "the source is not finite at a Dirichlet node next to ..."
