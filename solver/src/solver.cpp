@@ -504,6 +504,33 @@ class Assembly {
     sys.scale(row) = scale;
   }
 
+  // Adds -factor (b^T H b) u to row i, H from the quadratic fit (weight width 0.3) on twice the
+  // row's stencil, b = a turned by 90 degrees: the smooth part that the crosswind term leaves
+  // out. The wide stencil's nodes beyond the row's are appended to `stencil` and `coef`.
+  // False (nothing added) when that fit is rank deficient.
+  bool add_smooth_crosswind(int i, double factor, const Vec2& a, std::vector<int>& stencil, std::vector<double>& coef) const {
+    const int size = std::min(60, 2 * static_cast<int>(stencils[i].size()));
+    const std::vector<int> wide = builder->build(i, size, builder->metric(i));
+    std::vector<Vec2> pts;
+    pts.reserve(wide.size());
+    for (int j : wide) pts.push_back(in_frame(i, j));
+    const ShapeWeights w = wls_weights(pts, builder->metric(i), m, 0.3, options.max_condition);
+    if (!w.full_rank) return false;
+    for (std::size_t q = 0; q < wide.size(); ++q) {
+      const int c = static_cast<int>(q);
+      const double v =
+          -factor * (a.y() * a.y() * w.weights(kDxx, c) - 2.0 * a.x() * a.y() * w.weights(kDxy, c) + a.x() * a.x() * w.weights(kDyy, c));
+      const auto at = std::find(stencil.begin(), stencil.end(), wide[q]);
+      if (at == stencil.end()) {
+        stencil.push_back(wide[q]);
+        coef.push_back(v);
+      } else {
+        coef[static_cast<std::size_t>(at - stencil.begin())] += v;
+      }
+    }
+    return true;
+  }
+
   // The rows of node i (its PDE or condition, and its ghost's flux condition) from its shape
   // functions. Thread-safe across nodes.
   void assemble_row(int i, System& sys) {
@@ -566,6 +593,19 @@ class Assembly {
                        crosswind * tau_cross * (a.y() * a.y() * W(kDxx, j) - 2.0 * a.x() * a.y() * W(kDxy, j) + a.x() * a.x() * W(kDyy, j));
           b -= tau * (a.x() * apply(kDx, f_all) + a.y() * apply(kDy, f_all));
           if (!std::isfinite(b)) needs_missing_source[i] = 1;
+          // The crosswind diffusion acts on the fluctuation of u: the crosswind second
+          // derivative from this row's stencil less the one from a fit on twice as many nodes
+          // (a local projection), so that it vanishes to O(h) where u is smooth and stays
+          // where u varies on the scale of the stencil (an unresolved layer). Rows with a ghost
+          // or a singular corner's functions keep the plain term.
+          if (crosswind > 0.0 && ghost_of[i] < 0 && !enriched[i]) {
+            std::vector<int> row_stencil = st;
+            if (add_smooth_crosswind(i, -crosswind * tau_cross, a, row_stencil, coef)) {
+              store(i, row_stencil, coef, b);
+              if (d.mean_fixed) rows[i].emplace_back(n_unknowns - 1, sys.scale(i));
+              return;
+            }
+          }
         }
         store(i, st, coef, b);
         if (d.mean_fixed) rows[i].emplace_back(n_unknowns - 1, sys.scale(i));
