@@ -1,4 +1,5 @@
-// Every benchmark's source is the operator applied to its exact solution: at random points of
+// Every benchmark's source (cases/benchmarks, and the problems outside the suite in
+// bench/problems) is the operator applied to its exact solution: at random points of
 // the domain, -div(k grad u) + a . grad u + c u of the `exact` expression, by fourth-order
 // central differences at two steps, matches `source` wherever the differences have converged
 // (near a front or a singular line they have not, and the point is skipped).
@@ -18,10 +19,12 @@
 namespace mfp {
 namespace {
 
+// The case files, as paths relative to the source tree.
 std::vector<std::string> benchmark_cases() {
   std::vector<std::string> out;
-  for (const auto& e : std::filesystem::directory_iterator(test::source_path("cases/benchmarks")))
-    if (e.path().extension() == ".yaml") out.push_back(e.path().stem().string());
+  for (const char* folder : {"cases/benchmarks", "bench/problems"})
+    for (const auto& e : std::filesystem::directory_iterator(test::source_path(folder)))
+      if (e.path().extension() == ".yaml") out.push_back(std::string(folder) + "/" + e.path().filename().string());
   std::sort(out.begin(), out.end());
   return out;
 }
@@ -29,7 +32,7 @@ std::vector<std::string> benchmark_cases() {
 class BenchmarkSource : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(BenchmarkSource, IsTheOperatorAppliedToTheExactSolution) {
-  const io::Case c = io::read_case(test::source_path("cases/benchmarks/" + GetParam() + ".yaml"));
+  const io::Case c = io::read_case(test::source_path(GetParam()));
   ASSERT_TRUE(c.problem && c.problem->exact) << "a benchmark needs problem.exact";
   const io::ProblemSpec& p = *c.problem;
   auto value = [](const std::shared_ptr<io::Expression>& e, double x, double y, double otherwise) { return e ? (*e)(x, y) : otherwise; };
@@ -78,9 +81,11 @@ TEST_P(BenchmarkSource, IsTheOperatorAppliedToTheExactSolution) {
 
 INSTANTIATE_TEST_SUITE_P(Cases, BenchmarkSource, ::testing::ValuesIn(benchmark_cases()),
                          [](const ::testing::TestParamInfo<std::string>& i) {
-                           std::string n = i.param;
+                           // cases/benchmarks/lshape.yaml -> benchmarks_lshape
+                           std::string n = i.param.substr(i.param.find('/') + 1);
+                           n = n.substr(0, n.rfind('.'));
                            for (char& ch : n)
-                             if (ch == '-') ch = '_';
+                             if (ch == '-' || ch == '/') ch = '_';
                            return n;
                          });
 
