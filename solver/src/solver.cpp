@@ -504,6 +504,11 @@ class Assembly {
     sys.scale(row) = scale;
   }
 
+  // Node j's weight of the second derivative along v times |v|^2, v^T H v (H from the weights W).
+  static double along(const Eigen::Matrix<double, kDerivatives, Eigen::Dynamic>& W, int j, const Vec2& v) {
+    return v.x() * v.x() * W(kDxx, j) + 2.0 * v.x() * v.y() * W(kDxy, j) + v.y() * v.y() * W(kDyy, j);
+  }
+
   // Adds -factor (b^T H b) u to row i, H from the quadratic fit (weight width 0.3) on twice the
   // row's stencil, b = a turned by 90 degrees: the smooth part that the crosswind term leaves
   // out. The wide stencil's nodes beyond the row's are appended to `stencil` and `coef`.
@@ -516,10 +521,9 @@ class Assembly {
     for (int j : wide) pts.push_back(in_frame(i, j));
     const ShapeWeights w = wls_weights(pts, builder->metric(i), m, 0.3, options.max_condition);
     if (!w.full_rank) return false;
+    const Vec2 across(-a.y(), a.x());
     for (std::size_t q = 0; q < wide.size(); ++q) {
-      const int c = static_cast<int>(q);
-      const double v =
-          -factor * (a.y() * a.y() * w.weights(kDxx, c) - 2.0 * a.x() * a.y() * w.weights(kDxy, c) + a.x() * a.x() * w.weights(kDyy, c));
+      const double v = -factor * along(w.weights, static_cast<int>(q), across);
       const auto at = std::find(stencil.begin(), stencil.end(), wide[q]);
       if (at == stencil.end()) {
         stencil.push_back(wide[q]);
@@ -565,6 +569,7 @@ class Assembly {
       }
       if (!dirichlet) {
         // The PDE, at interior nodes and at nodes with a flux condition.
+        std::vector<int> widened;  // the row's stencil and the wide fit's nodes, when the crosswind term takes them
         const double kx = apply(kDx, k_all), ky = apply(kDy, k_all);
         const double bx = d.ax[i] - kx, by = d.ay[i] - ky;
         for (int j = 0; j < n; ++j) coef[j] = -d.k[i] * (W(kDxx, j) + W(kDyy, j)) + bx * W(kDx, j) + by * W(kDy, j);
@@ -586,11 +591,10 @@ class Assembly {
           // The crosswind part's tau from the spacing across the flow, at most the streamline
           // one's: on a cloud stretched along the flow (a layer parallel to it) the spacing along
           // the flow is the long one, and its tau would diffuse across the resolved layer.
-          const double h_cross = speed / builder->metric(i).length(Vec2(-a.y(), a.x()));
+          const Vec2 across(-a.y(), a.x());
+          const double h_cross = speed / builder->metric(i).length(across);
           const double tau_cross = std::min(tau, h_cross * upwind_function(speed * h_cross / (2.0 * d.k[i])) / (2.0 * speed));
-          for (int j = 0; j < n; ++j)
-            coef[j] -= tau * (a.x() * a.x() * W(kDxx, j) + 2.0 * a.x() * a.y() * W(kDxy, j) + a.y() * a.y() * W(kDyy, j)) +
-                       crosswind * tau_cross * (a.y() * a.y() * W(kDxx, j) - 2.0 * a.x() * a.y() * W(kDxy, j) + a.x() * a.x() * W(kDyy, j));
+          for (int j = 0; j < n; ++j) coef[j] -= tau * along(W, j, a) + crosswind * tau_cross * along(W, j, across);
           b -= tau * (a.x() * apply(kDx, f_all) + a.y() * apply(kDy, f_all));
           if (!std::isfinite(b)) needs_missing_source[i] = 1;
           // The crosswind diffusion acts on the fluctuation of u: the crosswind second
@@ -599,15 +603,11 @@ class Assembly {
           // where u varies on the scale of the stencil (an unresolved layer). Rows with a ghost
           // or a singular corner's functions keep the plain term.
           if (crosswind > 0.0 && ghost_of[i] < 0 && !enriched[i]) {
-            std::vector<int> row_stencil = st;
-            if (add_smooth_crosswind(i, -crosswind * tau_cross, a, row_stencil, coef)) {
-              store(i, row_stencil, coef, b);
-              if (d.mean_fixed) rows[i].emplace_back(n_unknowns - 1, sys.scale(i));
-              return;
-            }
+            widened = st;
+            if (!add_smooth_crosswind(i, -crosswind * tau_cross, a, widened, coef)) widened.clear();
           }
         }
-        store(i, st, coef, b);
+        store(i, widened.empty() ? st : widened, coef, b);
         if (d.mean_fixed) rows[i].emplace_back(n_unknowns - 1, sys.scale(i));
       }
       if (dirichlet) {
