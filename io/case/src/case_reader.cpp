@@ -426,19 +426,10 @@ class CaseReader {
          "crosswind", "ilut_drop", "ilut_fill", "weight_width", "petsc_options", "source", "collocation", "corner_singularities"});
     note(g, "solver");
     solver::SolverOptions& o = case_.solver;
-    auto choice = [&](const char* k, std::initializer_list<const char*> names) -> int {
-      const std::string key = std::string("solver.") + k;
-      const std::string v = yaml_.string(g[k], key);
-      int idx = 0;
-      for (const char* name : names) {
-        if (v == name) return idx;
-        ++idx;
-      }
-      std::string all;
-      for (const char* name : names) all += std::string(all.empty() ? "" : ", ") + name;
-      yaml_.fail(g[k], key, "unknown " + std::string(k) + " '" + v + "'; one of " + all);
+    auto choice = [&](const char* k, const std::vector<std::string>& names) {
+      return yaml_.choice(g[k], std::string("solver.") + k, names);
     };
-    if (g["basis"]) o.basis = static_cast<solver::Basis>(choice("basis", {"quadratic", "cubic", "quartic", "quintic", "sextic"}));
+    if (g["basis"]) o.basis = static_cast<solver::Basis>(choice("basis", solver::basis_names()));
     if (g["linear_solver"])
       o.linear_solver = static_cast<solver::LinearSolverKind>(choice("linear_solver", {"auto", "direct", "iterative", "petsc"}));
     if (g["petsc_options"]) o.petsc_options = yaml_.string(g["petsc_options"], "solver.petsc_options");
@@ -477,18 +468,7 @@ class CaseReader {
     note(g, "adapt");
     case_.has_adapt = true;
     adapt::AdaptOptions& o = case_.adapt;
-    auto pick = [&](const char* k, std::initializer_list<const char*> names) -> int {
-      const std::string key = std::string("adapt.") + k;
-      const std::string v = yaml_.string(g[k], key);
-      int idx = 0;
-      std::string all;
-      for (const char* name : names) {
-        if (v == name) return idx;
-        all += std::string(all.empty() ? "" : ", ") + name;
-        ++idx;
-      }
-      yaml_.fail(g[k], key, "unknown " + std::string(k) + " '" + v + "'; one of " + all);
-    };
+    auto pick = [&](const char* k, const std::vector<std::string>& names) { return yaml_.choice(g[k], std::string("adapt.") + k, names); };
     auto num = [&](const char* k, double& field) {
       if (g[k]) {
         note(g[k], std::string("adapt.") + k);
@@ -501,7 +481,8 @@ class CaseReader {
       if (o.metric_order == 0) yaml_.fail(g["metric_order"], "adapt.metric_order", "metric_order = 0 must be 2 or 3");
     }
     if (g["estimate_basis"])
-      o.estimate_basis = static_cast<solver::Basis>(pick("estimate_basis", {"cubic", "quartic", "quintic", "sextic"}) + 1);
+      o.estimate_basis = static_cast<solver::Basis>(pick("estimate_basis", solver::basis_names(solver::Basis::Cubic)) +
+                                                    static_cast<int>(solver::Basis::Cubic));
     if (g["estimate_stencil"]) o.estimate_stencil = yaml_.small_integer(g["estimate_stencil"], "adapt.estimate_stencil");
     if (g["estimate_weights"]) o.estimate_area_weights = pick("estimate_weights", {"area", "plain"}) == 0;
     if (g["max_points"]) {

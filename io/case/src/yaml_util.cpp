@@ -1,5 +1,7 @@
 #include "yaml_util.hpp"
 
+#include <algorithm>
+
 #include <cmath>
 #include <map>
 #include <sstream>
@@ -112,6 +114,15 @@ bool YamlReader::boolean(const YAML::Node& node, const std::string& key) const {
 std::string YamlReader::string(const YAML::Node& node, const std::string& key) const {
   if (!node.IsScalar()) fail(node, key, std::string("expected a string, got ") + type_name(node));
   return node.Scalar();
+}
+
+int YamlReader::choice(const YAML::Node& node, const std::string& key, const std::vector<std::string>& names) const {
+  const std::string v = string(node, key);
+  const auto it = std::find(names.begin(), names.end(), v);
+  if (it != names.end()) return static_cast<int>(it - names.begin());
+  std::string all;
+  for (const std::string& name : names) all += (all.empty() ? "" : ", ") + name;
+  fail(node, key, "unknown " + key.substr(key.rfind('.') + 1) + " '" + v + "'; one of " + all);
 }
 
 std::string YamlReader::expression_text(const YAML::Node& node, const std::string& key) const {

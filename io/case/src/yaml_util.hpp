@@ -32,6 +32,9 @@ class YamlReader {
   int small_integer(const YAML::Node& node, const std::string& key) const;
   bool boolean(const YAML::Node& node, const std::string& key) const;
   std::string string(const YAML::Node& node, const std::string& key) const;
+  // The position of the node's string among `names`; else an error "unknown <what> 'v'; one
+  // of a, b, c" (what: the key's last part).
+  int choice(const YAML::Node& node, const std::string& key, const std::vector<std::string>& names) const;
   // A scalar as expression text (numbers stay as written).
   std::string expression_text(const YAML::Node& node, const std::string& key) const;
   core::Vec2 vec2(const YAML::Node& node, const std::string& key) const;

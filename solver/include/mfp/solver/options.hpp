@@ -7,6 +7,7 @@
 #include <cstddef>
 #include <sstream>
 #include <string>
+#include <vector>
 
 namespace mfp::solver {
 
@@ -17,6 +18,12 @@ constexpr int basis_size(Basis b) { return (basis_degree(b) + 1) * (basis_degree
 constexpr const char* basis_name(Basis b) {
   constexpr const char* kNames[] = {"quadratic", "cubic", "quartic", "quintic", "sextic"};
   return kNames[static_cast<int>(b)];
+}
+// The names of the bases from `from` to the sextic, in order (as case files write them).
+inline std::vector<std::string> basis_names(Basis from = Basis::Quadratic) {
+  std::vector<std::string> out;
+  for (int b = static_cast<int>(from); b <= static_cast<int>(Basis::Sextic); ++b) out.emplace_back(basis_name(static_cast<Basis>(b)));
+  return out;
 }
 // The most monomials of any basis (the sextic's).
 inline constexpr int kMaxBasisSize = 28;
