@@ -27,7 +27,19 @@
 
 using mfp::core::InputError;
 
+namespace {
+// The commands that build clouds (the others start once: no cloud, no huge pages needed).
+bool builds_clouds(int argc, char** argv) {
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "generate" || a == "solve" || a == "adapt" || a == "bench") return true;
+  }
+  return false;
+}
+}  // namespace
+
 int main(int argc, char** argv) {
+  if (builds_clouds(argc, argv)) mfp::core::restart_with_huge_pages(argv);
   mfp::core::tune_allocator_for_large_clouds();
   // Under mpirun every process runs the same command on the same, replicated cloud; only
   // rank 0 prints results and writes files (docs/solver.md, "Runs across processes").

@@ -1,5 +1,7 @@
 #include "mfp/solver/solver.hpp"
 
+#include "mfp/core/allocator.hpp"
+
 #include "mfp/core/error.hpp"
 #include "mfp/core/parallel.hpp"
 #include "mfp/solver/processes.hpp"
@@ -918,6 +920,7 @@ bool assemble(const core::PointCloud& cloud, const Problem& problem, const Solve
   s.nodes = cloud.size();
 #ifdef _OPENMP
   s.threads = omp_get_max_threads();
+  s.huge_pages = core::huge_pages_requested();
 #endif
   Assembly a(cloud, problem, options, s);
   a.sample(sampled);

@@ -1,6 +1,7 @@
 // The mfp command line: good runs write the documented files; every bad input gets one
 // line on stderr naming the file, line and key, exit code 2, and no output.
 #include "cli_support.hpp"
+#include "mfp/core/allocator.hpp"
 #include "mfp/io/adapt_output.hpp"
 #include "mfp/io/plot.hpp"
 #include "mfp/io/run_folder.hpp"
@@ -114,6 +115,36 @@ metric:
     ASSERT_EQ(r.code, 0) << r.err;
   }
   EXPECT_TRUE(slurp(dir / "1" / "cloud.csv") == slurp(dir / "2" / "cloud.csv"));
+}
+
+// The cloud-building commands start once more with glibc's huge pages asked for where the
+// kernel gives them on request (mfp::core::restart_with_huge_pages): summary.json says so,
+// MFP_HUGE_PAGES=0 or a user's own GLIBC_TUNABLES setting keeps them off, and the results are
+// the same bytes either way.
+TEST(Cli, HugePagesAreAskedForUnlessTurnedOffAndChangeNoResult) {
+  std::ifstream mode_file("/sys/kernel/mm/transparent_hugepage/enabled");
+  std::string mode;
+  std::getline(mode_file, mode);
+  bool restarts = mode.find("[madvise]") != std::string::npos && !mfp::core::kSanitizerAllocator;
+#if !defined(__GLIBC__) || !defined(__linux__)
+  restarts = false;
+#endif
+  const auto dir = test::temp_dir("cli-huge-pages");
+  const std::string square = test::source_path("cases/solver/poisson-square.yaml");
+  const std::pair<const char*, bool> runs[] = {
+      {"", restarts}, {"env MFP_HUGE_PAGES=0", false}, {"env GLIBC_TUNABLES=glibc.malloc.hugetlb=0", false}};
+  std::string first_cloud;
+  int k = 0;
+  for (const auto& [launcher, expected] : runs) {
+    const auto out = dir / ("run" + std::to_string(k++));
+    const CliRun r = run_mfp("solve " + square + " -o " + out.string(), dir, launcher);
+    ASSERT_EQ(r.code, 0) << launcher << ": " << r.err;
+    const std::string summary = slurp(out / "summary.json");
+    EXPECT_NE(summary.find(std::string("\"huge_pages\": ") + (expected ? "true" : "false")), std::string::npos) << launcher;
+    const std::string cloud = slurp(out / "cloud.csv");
+    if (first_cloud.empty()) first_cloud = cloud;
+    EXPECT_EQ(cloud, first_cloud) << launcher;
+  }
 }
 
 TEST(Cli, CheckPrintsTheEstimate) {

@@ -555,6 +555,7 @@ nlohmann::json solve_summary_json(const solver::SolveSummary& s, const solver::E
   j["nodes"] = s.nodes;
   j["threads"] = s.threads;
   j["ranks"] = s.ranks;
+  j["huge_pages"] = s.huge_pages;
   j["stencils"] = {{"min", s.stencil_min},
                    {"max", s.stencil_max},
                    {"mean", s.stencil_mean},

@@ -57,7 +57,8 @@ struct SolveSummary {
   std::string message;     // why the solve failed, when it did
   core::PhaseTimes times;  // stencils, shape_functions, assembly, solve
   int threads = 1;
-  int ranks = 1;  // processes that assembled and solved (mpirun -np K)
+  bool huge_pages = false;  // the allocator asked for transparent huge pages (core::huge_pages_requested)
+  int ranks = 1;            // processes that assembled and solved (mpirun -np K)
 
   std::string brief_report() const;
 };
