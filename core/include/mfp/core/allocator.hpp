@@ -32,12 +32,12 @@ bool tune_allocator_for_large_clouds();
 // environment, with glibc.malloc.hugetlb=1 added to GLIBC_TUNABLES, so that the allocator
 // asks for huge pages for its heap and mappings (a tunable glibc reads only at start-up).
 // Fewer page faults and TLB misses on cloud-sized arrays: the graded 1e6-point generation
-// 1.06-1.10x as fast, the 1e6-node solve 1.18x, the same bytes and no more peak memory
-// (docs/performance.md, "Huge pages"). Returns (without running again) when GLIBC_TUNABLES
-// names the tunable already (so the second start goes on, and a user's own choice stands),
-// when MFP_HUGE_PAGES=0, under AddressSanitizer, when the kernel gives huge pages always or never, or when the
-// program cannot be run again (then it goes on as it is). Call it first in main, before
-// threads or MPI start.
+// 1.1-1.2x as fast, the 1e6-node Poisson benchmark 1.16x, the same bytes and no more peak
+// memory (docs/performance.md, "Huge pages"). Returns (without running again) when
+// GLIBC_TUNABLES names the tunable already (so the second start goes on, and a user's own
+// choice stands), when MFP_HUGE_PAGES=0, under AddressSanitizer, when the kernel gives huge
+// pages always or never, or when the program cannot be run again (then it goes on as it
+// is). Call it first in main, before threads or MPI start.
 void restart_with_huge_pages(char** argv);
 
 // Whether this process's allocator was started with huge pages asked for
