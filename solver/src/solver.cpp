@@ -1000,10 +1000,12 @@ bool build_least_squares(const core::PointCloud& cloud, const Problem& problem, 
   return true;
 }
 
-// The right-hand side of the normal equations, B^T c, for rows' data given in the scaling of
+// The data c of the least-squares rows (B free = c), for rows' data given in the scaling of
 // the first system's rows (datum(r) for its row r; the second assembly's rows take the same
-// datum of their node in their own scaling), less the eliminated Dirichlet part when `solve`.
-Eigen::VectorXd normal_rhs(const System& sys, const Eigen::VectorXd& first_rows, const Eigen::VectorXd& second_rows, bool with_fixed) {
+// datum of their node in their own scaling), less the eliminated Dirichlet part when
+// `with_fixed`.
+Eigen::VectorXd least_squares_data(const System& sys, const Eigen::VectorXd& first_rows, const Eigen::VectorXd& second_rows,
+                                   bool with_fixed) {
   const System::LeastSquares& ls = *sys.ls;
   Eigen::VectorXd c(ls.B.rows());
   for (Eigen::Index k = 0; k < c.size(); ++k) {
@@ -1011,7 +1013,34 @@ Eigen::VectorXd normal_rhs(const System& sys, const Eigen::VectorXd& first_rows,
     c(k) = second ? ls.weight * second_rows(r) : first_rows(r);
     if (with_fixed) c(k) -= ls.fixed_part(k);
   }
-  return ls.B.transpose() * c;
+  return c;
+}
+
+// Whether least squares takes the correction step below: for bases above the quadratic.
+bool corrects(const SolverOptions& options) { return basis_degree(options.basis) > 2; }
+
+// The least-squares solution of B free = c by the factorised normal equations; with
+// `correct`, one step of correction after it, free += N^-1 B^T (c - B free) (the corrected
+// semi-normal equations). The normal equations square B's condition number, and their
+// solution's forward error is what held a quartic solve's L-shape at 4e-10 to 2e-9 from its
+// level 3 on; the step brings it to about that of a QR factorisation of B (docs/solver.md,
+// "Least-squares collocation"). Taken for the bases above the quadratic: the quadratic
+// basis's errors stay far above that level, and its suite measured no better with it.
+bool solve_least_squares(const System& sys, detail::LinearSolver& linear, const Eigen::VectorXd& c, bool correct, Eigen::VectorXd& free,
+                         SolveSummary& s) {
+  const System::LeastSquares& ls = *sys.ls;
+  if (!linear.solve(ls.B.transpose() * c, free, s)) return false;
+  if (!correct) return true;
+  Eigen::VectorXd correction;
+  SolveSummary sc;
+  const Eigen::VectorXd g = ls.B.transpose() * (c - ls.B * free);
+  if (!(g.cwiseAbs().maxCoeff() > 0.0)) return true;  // nothing left to correct
+  if (!linear.solve(g, correction, sc)) {
+    s.message = sc.message;
+    return false;
+  }
+  free += correction;
+  return true;
 }
 
 // Every unknown from the free ones (the Dirichlet values, or zeros for an error estimate).
@@ -1081,7 +1110,8 @@ bool solve_system(const core::PointCloud& cloud, const Problem& problem, const S
     linear = detail::make_normal_equations_solver(options, static_cast<std::size_t>(normal.rows()));
     if (!linear->factorize(normal, sys.part, options, s)) return false;
     Eigen::VectorXd free;
-    if (!linear->solve(normal_rhs(sys, sys.rhs, sys.ls->second_rhs, true), free, s)) return false;
+    if (!solve_least_squares(sys, *linear, least_squares_data(sys, sys.rhs, sys.ls->second_rhs, true), corrects(options), free, s))
+      return false;
     x = all_unknowns(sys, free, true);
     s.collocation_rows = static_cast<std::size_t>(sys.ls->B.rows());
     return true;
@@ -1162,7 +1192,7 @@ EstimatedSolution solve_and_estimate(const core::PointCloud& cloud, const Proble
     for (int r = 0; r < sys.n_nodes; ++r)
       if (std::isfinite(out.defect[r])) second(r) = out.defect[r] * sys.ls->second_scale(r);
     Eigen::VectorXd free;
-    if (!linear->solve(normal_rhs(sys, b, second, false), free, se)) {
+    if (!solve_least_squares(sys, *linear, least_squares_data(sys, b, second, false), corrects(options), free, se)) {
       out.message = "the defect-correction solve failed: " + se.message;
       return out;
     }

@@ -289,6 +289,27 @@ adapt:
   EXPECT_LT(2.0 * a.back().err_max, uniform) << a.back().points << " points";
 }
 
+// The least-squares solve of a basis above the quadratic takes one correction step after its
+// normal equations (solver/src/solver.cpp, solve_least_squares): the normal equations' own
+// forward error had held the quartic L-shape (whose corner enrichment leaves errors near
+// 1e-10) at 4.0e-10 on its level at 16129 points, with an effectivity of 4.8 there; with the
+// step the level at 16257 points ends at 9.3e-11, the estimate within [0.5, 2].
+TEST(Benchmarks, AQuarticLeastSquaresSolveGoesBelowItsNormalEquationsRoundingLevel) {
+  const auto dir = test::temp_dir("bench-quartic-lshape");
+  std::string text = slurp(test::source_path("cases/benchmarks/lshape.yaml"));
+  text.replace(text.find("max_points: 60000"), 17, "max_points: 20000");
+  const auto a =
+      adapt_table(test::write_file(dir / "quartic.yaml", text + "solver:\n  basis: quartic\n  stencil_size: 30\n"), dir / "quartic", dir);
+  ASSERT_GE(a.size(), 5u);
+  RecordProperty("err_max", std::to_string(a.back().err_max));
+  EXPECT_GT(a.back().points, 10000u);
+  EXPECT_LT(a.back().err_max, 2e-10) << a.back().points << " points";
+  for (std::size_t k = a.size() - 2; k < a.size(); ++k) {
+    EXPECT_GE(a[k].effectivity, 0.5) << "level " << k;
+    EXPECT_LE(a[k].effectivity, 2.0) << "level " << k;
+  }
+}
+
 // A quartic solve (solver.basis: quartic on 30 nodes) in the loop: the estimate's operator
 // defaults to sextic on 60 nodes and the defect's sizing to the quartic's order (docs/adapt.md,
 // "A quartic basis for the solve"). On smooth benchmarks the error falls at about fourth
