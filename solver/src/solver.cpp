@@ -1,7 +1,6 @@
 #include "mfp/solver/solver.hpp"
 
 #include "mfp/core/allocator.hpp"
-
 #include "mfp/core/error.hpp"
 #include "mfp/core/parallel.hpp"
 #include "mfp/solver/processes.hpp"
@@ -920,8 +919,8 @@ bool assemble(const core::PointCloud& cloud, const Problem& problem, const Solve
   s.nodes = cloud.size();
 #ifdef _OPENMP
   s.threads = omp_get_max_threads();
-  s.huge_pages = core::huge_pages_requested();
 #endif
+  s.huge_pages = core::huge_pages_requested();
   Assembly a(cloud, problem, options, s);
   a.sample(sampled);
   a.add_ghosts();
@@ -1016,21 +1015,18 @@ Eigen::VectorXd least_squares_data(const System& sys, const Eigen::VectorXd& fir
   return c;
 }
 
-// Whether least squares takes the correction step below: for bases above the quadratic.
-bool corrects(const SolverOptions& options) { return basis_degree(options.basis) > 2; }
-
-// The least-squares solution of B free = c by the factorised normal equations; with
-// `correct`, one step of correction after it, free += N^-1 B^T (c - B free) (the corrected
+// The least-squares solution of B free = c by the factorised normal equations; for the bases
+// above the quadratic, one step of correction after it, free += N^-1 B^T (c - B free) (the corrected
 // semi-normal equations). The normal equations square B's condition number, and their
 // solution's forward error is what held a quartic solve's L-shape at 4e-10 to 2e-9 from its
 // level 3 on; the step brings it to about that of a QR factorisation of B (docs/solver.md,
 // "Least-squares collocation"). Taken for the bases above the quadratic: the quadratic
 // basis's errors stay far above that level, and its suite measured no better with it.
-bool solve_least_squares(const System& sys, detail::LinearSolver& linear, const Eigen::VectorXd& c, bool correct, Eigen::VectorXd& free,
-                         SolveSummary& s) {
+bool solve_least_squares(const System& sys, detail::LinearSolver& linear, const Eigen::VectorXd& c, const SolverOptions& options,
+                         Eigen::VectorXd& free, SolveSummary& s) {
   const System::LeastSquares& ls = *sys.ls;
   if (!linear.solve(ls.B.transpose() * c, free, s)) return false;
-  if (!correct) return true;
+  if (basis_degree(options.basis) <= 2) return true;
   Eigen::VectorXd correction;
   SolveSummary sc;
   const Eigen::VectorXd g = ls.B.transpose() * (c - ls.B * free);
@@ -1110,8 +1106,7 @@ bool solve_system(const core::PointCloud& cloud, const Problem& problem, const S
     linear = detail::make_normal_equations_solver(options, static_cast<std::size_t>(normal.rows()));
     if (!linear->factorize(normal, sys.part, options, s)) return false;
     Eigen::VectorXd free;
-    if (!solve_least_squares(sys, *linear, least_squares_data(sys, sys.rhs, sys.ls->second_rhs, true), corrects(options), free, s))
-      return false;
+    if (!solve_least_squares(sys, *linear, least_squares_data(sys, sys.rhs, sys.ls->second_rhs, true), options, free, s)) return false;
     x = all_unknowns(sys, free, true);
     s.collocation_rows = static_cast<std::size_t>(sys.ls->B.rows());
     return true;
@@ -1192,7 +1187,7 @@ EstimatedSolution solve_and_estimate(const core::PointCloud& cloud, const Proble
     for (int r = 0; r < sys.n_nodes; ++r)
       if (std::isfinite(out.defect[r])) second(r) = out.defect[r] * sys.ls->second_scale(r);
     Eigen::VectorXd free;
-    if (!solve_least_squares(sys, *linear, least_squares_data(sys, b, second, false), corrects(options), free, se)) {
+    if (!solve_least_squares(sys, *linear, least_squares_data(sys, b, second, false), options, free, se)) {
       out.message = "the defect-correction solve failed: " + se.message;
       return out;
     }
